@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(hydrolink VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HYDROLINK_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HYDROLINK_TESTS "Build the tests" ON)
+option(HYDROLINK_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(sdformat12 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HYDROLINK_NATIVE AND NOT HYDROLINK_SANITIZE)
+  add_compile_options(-march=native)
+endif()
+if(HYDROLINK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(hydrolink_core STATIC
+  src/hydrolink/scene/load_world.cpp
+  src/hydrolink/scene/sdf_element.cpp
+  src/hydrolink/boundary/sampling.cpp
+  src/hydrolink/boundary/static_boundary.cpp
+  src/hydrolink/boundary/wall_offset.cpp
+  src/hydrolink/sph/particles.cpp
+  src/hydrolink/sph/cell_grid.cpp
+  src/hydrolink/sph/neighbors.cpp
+  src/hydrolink/sph/density.cpp
+  src/hydrolink/sph/forces/viscosity.cpp
+  src/hydrolink/sph/forces/xsph.cpp
+  src/hydrolink/sph/solvers/pressure_solver.cpp
+  src/hydrolink/sph/solvers/dfsph.cpp
+  src/hydrolink/sph/solvers/wcsph.cpp
+  src/hydrolink/sph/time_step.cpp
+  src/hydrolink/sph/simulation.cpp
+  src/hydrolink/driver/build.cpp
+  src/hydrolink/driver/run.cpp
+  src/hydrolink/driver/progress.cpp
+  src/hydrolink/io/vtk.cpp
+  src/hydrolink/io/frames_csv.cpp
+  src/hydrolink/io/atomic_file.cpp
+)
+target_include_directories(hydrolink_core PUBLIC src)
+target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12 OpenMP::OpenMP_CXX
+  nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(hydrolink app/main.cpp app/info.cpp)
+target_link_libraries(hydrolink PRIVATE hydrolink_core CLI11::CLI11)
+set_target_properties(hydrolink PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(HYDROLINK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HYDROLINK_BENCH AND NOT HYDROLINK_SANITIZE)
+  add_subdirectory(bench)
+endif()

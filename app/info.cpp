@@ -1,0 +1,75 @@
+#include "info.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <variant>
+
+namespace hydrolink::app {
+namespace {
+
+std::string describe(const scene::Shape &shape) {
+  struct {
+    std::string operator()(const scene::Box &b) const {
+      return fmt::format("box {} x {} x {} m", b.size.x(), b.size.y(), b.size.z());
+    }
+    std::string operator()(const scene::Sphere &s) const { return fmt::format("sphere r {} m", s.radius); }
+    std::string operator()(const scene::Cylinder &c) const {
+      return fmt::format("cylinder r {} m, length {} m", c.radius, c.length);
+    }
+    std::string operator()(const scene::Capsule &c) const {
+      return fmt::format("capsule r {} m, length {} m", c.radius, c.length);
+    }
+    std::string operator()(const scene::Ellipsoid &e) const {
+      return fmt::format("ellipsoid radii {} {} {} m", e.radii.x(), e.radii.y(), e.radii.z());
+    }
+    std::string operator()(const scene::Plane &p) const {
+      return fmt::format("plane, normal {} {} {} (infinite; sampled where the fluid reaches)",
+                         p.normal.x(), p.normal.y(), p.normal.z());
+    }
+  } visitor;
+  return std::visit(visitor, shape);
+}
+
+}  // namespace
+
+void print_info(std::ostream &out, const driver::World &world) {
+  const scene::WorldConfig &c = world.config;
+  const scene::SolverConfig &s = c.solver;
+  const sph::FluidModel &m = world.fluid.model();
+  fmt::print(out, "world '{}' ({})\n", c.name, c.file);
+  fmt::print(out, "gravity                 {} {} {} m/s^2\n", c.gravity.x(), c.gravity.y(), c.gravity.z());
+  fmt::print(out, "fluid particles         {} ({} lattice points inside static collisions removed)\n",
+             world.fluid.particles().size(), world.removed_particles);
+  fmt::print(out, "boundary particles      {} (spacing {:.4g} m, {:.4g} m below the surfaces)\n",
+             world.boundary.size(), world.boundary.spacing(), world.boundary.offset());
+  fmt::print(out, "parameters\n");
+  fmt::print(out, "  particle_radius       {} m (kernel support {} m)\n", s.particle_radius, m.support());
+  fmt::print(out, "  solver                {}\n", s.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph");
+  fmt::print(out, "  kernel                {}\n", s.kernel == scene::KernelKind::cubic ? "cubic" : "wendland");
+  fmt::print(out, "  cfl                   {}\n", s.cfl);
+  fmt::print(out, "  max_time_step         {} s\n", s.max_time_step);
+  fmt::print(out, "  min_time_step         {} s\n", s.min_time_step);
+  fmt::print(out, "  max_density_error     {} %\n", s.max_density_error);
+  fmt::print(out, "  max_divergence_error  {} %\n", s.max_divergence_error);
+  fmt::print(out, "  max_iterations        {}\n", s.max_iterations);
+  fmt::print(out, "  xsph                  {}\n", s.xsph);
+  if (s.solver == scene::SolverKind::wcsph)
+    fmt::print(out, "  speed_of_sound        {} m/s{}\n", m.speed_of_sound,
+               s.speed_of_sound == 0.0 ? " (automatic)" : "");
+  fmt::print(out, "  end_time              {} s\n", c.end_time);
+  fmt::print(out, "  output rate           {} frames/s\n", c.output.rate);
+  for (const scene::FluidPhase &f : c.fluids)
+    fmt::print(out, "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s, {} block(s)\n",
+               f.name, f.density, f.viscosity, f.blocks.size());
+  fmt::print(out, "static collisions       {}\n", c.static_collisions.size());
+  for (std::size_t k = 0; k < c.static_collisions.size(); ++k) {
+    const scene::Collision &col = c.static_collisions[k];
+    const auto t = col.pose.translation();
+    fmt::print(out, "  {}::{}::{}: {} at ({}, {}, {}), {} boundary particles\n", col.model, col.link,
+               col.name, describe(col.shape), t.x(), t.y(), t.z(), world.boundary.count_of(k));
+  }
+  for (const std::string &w : c.warnings) fmt::print(out, "warning: {}\n", w);
+}
+
+}  // namespace hydrolink::app

@@ -1,0 +1,91 @@
+// The hydrolink command line: `run` simulates a world, `info` describes it.
+// Exit codes: 0 success, 2 bad input, 3 the simulation diverged.
+#include "hydrolink/driver/build.hpp"
+#include "hydrolink/driver/progress.hpp"
+#include "hydrolink/driver/run.hpp"
+#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/scene/load_world.hpp"
+#include "hydrolink/sph/time_step.hpp"
+#include "info.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <iostream>
+#include <optional>
+
+namespace {
+
+constexpr int kBadInput = 2;
+constexpr int kDiverged = 3;
+
+struct RunArgs {
+  std::string world;
+  std::optional<double> until;
+  std::string out = "out";
+  int threads = 0;
+  bool quiet = false;
+};
+
+int run_command(const RunArgs &args) {
+  using namespace hydrolink;
+  if (args.threads > 0) omp_set_num_threads(args.threads);
+  const scene::WorldConfig config = scene::load_world(args.world);
+  auto world = driver::build_world(config);
+  for (const std::string &w : config.warnings) fmt::print(stderr, "warning: {}\n", w);
+  driver::RunOptions options;
+  options.end_time = args.until.value_or(config.end_time);
+  options.out = args.out;
+  options.progress = !args.quiet && driver::Progress::stderr_is_terminal();
+  const driver::RunTotals t = driver::run(*world, options);
+  if (!args.quiet)
+    fmt::print("{} steps to t = {:.4g} s in {:.3g} s (real-time factor {:.3g}), {} frames in {}\n",
+               t.steps, t.sim_time, t.wall_time, t.wall_time > 0 ? t.sim_time / t.wall_time : 0.0,
+               t.frames, args.out);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  CLI::App app{"hydrolink: SPH fluids coupled with articulated rigid bodies, on SDF worlds"};
+  app.require_subcommand(1);
+
+  RunArgs run;
+  CLI::App *run_cmd = app.add_subcommand("run", "Simulate a world and write its output");
+  run_cmd->add_option("world", run.world, "SDF world file")->required();
+  run_cmd->add_option("--until", run.until, "End time in simulated seconds (default: the world's <end_time>)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str();
+  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--quiet", run.quiet, "No progress line, no closing summary line");
+
+  std::string info_world;
+  CLI::App *info_cmd = app.add_subcommand("info", "Describe a world: particles, parameters, boundaries");
+  info_cmd->add_option("world", info_world, "SDF world file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;
+  }
+  try {
+    if (*run_cmd) return run_command(run);
+    using namespace hydrolink;
+    auto world = driver::build_world(scene::load_world(info_world));
+    app::print_info(std::cout, *world);
+    return 0;
+  } catch (const hydrolink::scene::InputError &e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  } catch (const hydrolink::sph::DivergenceError &e) {
+    fmt::print(stderr, "\nerror: {}\n", e.what());
+    return kDiverged;
+  } catch (const std::exception &e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  }
+}

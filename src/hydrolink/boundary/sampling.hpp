@@ -1,0 +1,27 @@
+// Surface sampling of collision shapes into boundary particles (Akinci et al. 2012,
+// "Versatile rigid-fluid coupling for incompressible SPH", Sec. 3: a single layer of particles
+// on the surface; their volumes come from boundary_volumes()). Planes are infinite and are
+// sampled tile by tile where the fluid reaches them: see PlaneTiles.
+#pragma once
+
+#include "hydrolink/scene/world_config.hpp"
+
+#include <vector>
+
+namespace hydrolink::boundary {
+
+using Vec3 = scene::Vec3;
+
+// Points on the surface of a finite shape, in its own frame, at most about `spacing` apart.
+std::vector<Vec3> sample_surface(const scene::Shape &shape, double spacing);
+
+// The shape shrunk by `depth` on every side (a sphere of radius R becomes one of radius
+// R - depth; nothing shrinks below zero). Planes come back unchanged: moving one is a change of
+// its pose, done by the caller.
+scene::Shape erode(const scene::Shape &shape, double depth);
+
+// Signed distance from a point in the shape's frame to its surface, negative inside. Exact
+// for all shapes but the ellipsoid, where it is a first-order estimate with the right sign.
+double signed_distance(const scene::Shape &shape, const Vec3 &p);
+
+}  // namespace hydrolink::boundary

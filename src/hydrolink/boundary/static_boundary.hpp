@@ -1,0 +1,64 @@
+// The boundary particles of every static collision: sampled once for finite shapes, tile by
+// tile for infinite planes as the fluid reaches new parts of them. Holds positions, Akinci
+// volumes and the cell grid the neighbour search queries.
+#pragma once
+
+#include "hydrolink/scene/world_config.hpp"
+#include "hydrolink/sph/cell_grid.hpp"
+#include "hydrolink/sph/kernel.hpp"
+
+#include <cstdint>
+#include <set>
+#include <span>
+#include <tuple>
+#include <vector>
+
+namespace hydrolink::boundary {
+
+using sph::Vec3f;
+
+class StaticBoundary {
+ public:
+  // spacing: distance between boundary particles; kernel: the fluid's, whose support is also
+  // the grid's cell size. Particles are placed wall_offset() below each collision surface.
+  StaticBoundary(const std::vector<scene::Collision> &collisions, double particle_diameter,
+                 double spacing, const sph::AnyKernel &kernel);
+
+  // Samples the plane tiles that fluid particles are close to and, if any were added,
+  // recomputes volumes and the grid. Returns whether particles were added.
+  bool extend_planes(std::span<const Vec3f> fluid_x);
+
+  std::span<const Vec3f> x() const { return x_; }
+  std::span<const float> volume() const { return volume_; }
+  const sph::CellGrid &grid() const { return grid_; }
+  std::size_t size() const { return x_.size(); }
+  double spacing() const { return spacing_; }
+  double offset() const { return offset_; }
+  // Boundary particles of collision k (planes: sampled so far).
+  std::size_t count_of(std::size_t collision) const { return count_[collision]; }
+
+ private:
+  struct PlaneTiles {
+    std::size_t collision;
+    Vec3f origin, normal, u, v;  // world frame; u, v span the plane
+    std::set<std::pair<std::int64_t, std::int64_t>> sampled;
+  };
+  void add_tile(PlaneTiles &plane, std::int64_t tu, std::int64_t tv);
+  void rebuild();  // sorts by cell, recomputes Akinci volumes, indexes the grid
+
+  double spacing_, offset_;
+  sph::AnyKernel kernel_;
+  sph::CellGrid grid_;
+  std::vector<PlaneTiles> planes_;
+  std::vector<Vec3f> x_;
+  std::vector<float> volume_;
+  std::vector<std::uint32_t> collision_of_;
+  std::vector<std::size_t> count_;
+};
+
+// Akinci et al. 2012, eq. (4): V_b = 1 / sum_k W(x_b - x_k) over the boundary neighbours k of b
+// (b included). Points must be indexed in `grid`.
+std::vector<float> boundary_volumes(std::span<const Vec3f> x, const sph::CellGrid &grid,
+                                    const sph::AnyKernel &kernel);
+
+}  // namespace hydrolink::boundary

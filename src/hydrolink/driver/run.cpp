@@ -1,0 +1,115 @@
+#include "hydrolink/driver/run.hpp"
+
+#include "hydrolink/driver/progress.hpp"
+#include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/frames_csv.hpp"
+#include "hydrolink/io/vtk.hpp"
+#include "hydrolink/sph/time_step.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+namespace hydrolink::driver {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+const char *solver_name(sph::PressureSolverKind kind) {
+  return kind == sph::PressureSolverKind::dfsph ? "dfsph" : "wcsph";
+}
+
+void write_summary(const std::filesystem::path &path, const World &world, const RunTotals &t,
+                   const std::optional<std::string> &divergence) {
+  const double steps = std::max<double>(1.0, static_cast<double>(t.steps));
+  const std::size_t n = world.fluid.particles().size();
+  nlohmann::ordered_json j;
+  j["world"] = world.config.file;
+  j["solver"] = solver_name(world.fluid.model().solver);
+  j["threads"] = omp_get_max_threads();
+  j["fluid_particles"] = n;
+  j["boundary_particles"] = world.boundary.size();
+  j["removed_particles"] = world.removed_particles;
+  j["steps"] = t.steps;
+  j["frames"] = t.frames;
+  j["sim_time_s"] = t.sim_time;
+  j["wall_time_s"] = t.wall_time;
+  j["output_time_s"] = t.output_time;
+  j["real_time_factor"] = t.wall_time > 0.0 ? t.sim_time / t.wall_time : 0.0;
+  j["particle_steps_per_second"] = t.wall_time > 0.0 ? double(n) * double(t.steps) / t.wall_time : 0.0;
+  j["mean_time_step_s"] = t.sim_time / steps;
+  j["mean_density_error_percent"] = 100.0 * t.density_error_sum / steps;
+  j["max_density_error_percent"] = 100.0 * t.density_error_max;
+  j["mean_pressure_iterations"] = double(t.density_iterations) / steps;
+  j["mean_divergence_iterations"] = double(t.divergence_iterations) / steps;
+  j["diverged"] = divergence.has_value();
+  if (divergence) j["divergence"] = *divergence;
+  io::write_atomically(path, [&](std::ostream &out) { out << j.dump(2) << "\n"; });
+}
+
+}  // namespace
+
+RunTotals run(World &world, const RunOptions &options, const StepObserver &observer) {
+  const double rate = world.config.output.rate;
+  std::optional<io::FrameIndex> index;
+  if (options.write_frames) {
+    std::filesystem::create_directories(options.out / "fluid");
+    index.emplace(options.out / "frames.csv");
+  }
+  RunTotals totals;
+  auto write_frame = [&] {
+    if (!options.write_frames) return;
+    const auto start = Clock::now();
+    const std::string file = fmt::format("fluid/fluid_{:06d}.vtk", totals.frames);
+    io::write_fluid_vtk(options.out / file, world.fluid.particles(), world.fluid.time());
+    index->add(totals.frames, world.fluid.time(), file);
+    totals.output_time += seconds_since(start);
+  };
+  write_frame();
+  ++totals.frames;
+
+  Progress progress(options.progress, options.end_time, world.fluid.particles().size());
+  // Steps land exactly on frame times k / rate and on the end time.
+  const double eps = 1e-9 * std::max(1.0, options.end_time);
+  std::optional<std::string> divergence;
+  std::exception_ptr failure;
+  try {
+    while (world.fluid.time() < options.end_time - eps) {
+      const double next_frame = std::min(totals.frames / rate, options.end_time);
+      const auto start = Clock::now();
+      world.boundary.extend_planes(world.fluid.particles().x);
+      const sph::StepStats &s = world.fluid.step(world.boundary_view(), next_frame - world.fluid.time());
+      totals.wall_time += seconds_since(start);
+      ++totals.steps;
+      totals.sim_time = world.fluid.time();
+      totals.density_error_sum += s.density_error;
+      totals.density_error_max = std::max(totals.density_error_max, s.density_error);
+      totals.density_iterations += s.density_iterations;
+      totals.divergence_iterations += s.divergence_iterations;
+      if (observer) observer(world, s);
+      if (world.fluid.time() >= totals.frames / rate - eps) {
+        write_frame();
+        ++totals.frames;
+      }
+      progress.update(world.fluid.time(), totals.wall_time);
+    }
+  } catch (const sph::DivergenceError &e) {
+    divergence = e.what();
+    failure = std::current_exception();
+  }
+  progress.finish();
+  if (options.write_frames) write_summary(options.out / "summary.json", world, totals, divergence);
+  if (failure) std::rethrow_exception(failure);
+  return totals;
+}
+
+}  // namespace hydrolink::driver

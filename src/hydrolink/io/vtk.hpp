@@ -1,0 +1,15 @@
+// Legacy VTK (version 3.0, binary, big-endian) polydata of the fluid particles: points as
+// float, one vertex cell per point so ParaView draws them, and point data velocity (3
+// components), density, pressure, id. Particles are written in id order.
+#pragma once
+
+#include "hydrolink/sph/particles.hpp"
+
+#include <filesystem>
+
+namespace hydrolink::io {
+
+void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &particles,
+                     double time);
+
+}  // namespace hydrolink::io

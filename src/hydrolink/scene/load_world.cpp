@@ -1,0 +1,459 @@
+#include "hydrolink/scene/load_world.hpp"
+
+#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/scene/sdf_element.hpp"
+
+#include <sdf/Box.hh>
+#include <sdf/Capsule.hh>
+#include <sdf/Collision.hh>
+#include <sdf/Console.hh>
+#include <sdf/Cylinder.hh>
+#include <sdf/Ellipsoid.hh>
+#include <sdf/Geometry.hh>
+#include <sdf/Heightmap.hh>
+#include <sdf/Link.hh>
+#include <sdf/Mesh.hh>
+#include <sdf/Model.hh>
+#include <sdf/ParserConfig.hh>
+#include <sdf/Plane.hh>
+#include <sdf/Root.hh>
+#include <sdf/Sphere.hh>
+#include <sdf/World.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace hydrolink::scene {
+
+namespace {
+
+constexpr const char *kPluginName = "hydrolink::Fluid";
+
+std::string trim(std::string s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
+}
+
+// sdformat prints the details of XML parse errors (including their line) to its console
+// instead of returning them, so the console is redirected into a buffer while loading.
+class ConsoleCapture {
+ public:
+  ConsoleCapture()
+      : stream_(sdf::Console::Instance()->GetMsgStream()), previous_(stream_.GetStream()) {
+    stream_.SetStream(&buffer_);
+  }
+  ~ConsoleCapture() { stream_.SetStream(previous_); }
+  ConsoleCapture(const ConsoleCapture &) = delete;
+  ConsoleCapture &operator=(const ConsoleCapture &) = delete;
+
+  // Messages labelled `label` ("Error", "Warning"), without colours or the source prefix.
+  std::vector<std::string> messages(const std::string &label) const {
+    const std::string text = std::regex_replace(buffer_.str(), std::regex("\x1b\\[[0-9;]*m"), "");
+    static const std::regex start("^(Error|Warning|Msg|Dbg) \\[[^\\]]*\\] ?(.*)$");
+    std::vector<std::string> out;
+    bool in_label = false;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch m;
+      if (std::regex_match(line, m, start)) {
+        in_label = m[1] == label;
+        if (in_label) out.push_back(trim(m[2]));
+      } else if (in_label && !trim(line).empty()) {
+        out.back() += ' ';
+        out.back() += trim(line);
+      }
+    }
+    return out;
+  }
+
+ private:
+  sdf::Console::ConsoleStream &stream_;
+  std::ostream *previous_;
+  std::ostringstream buffer_;
+};
+
+// Element named by an sdformat error: the last step of its XML path, without predicates.
+std::string element_of(const sdf::Error &e) {
+  const auto path = e.XmlPath();
+  if (!path || path->empty()) return "sdf";
+  std::string last = path->substr(path->find_last_of('/') + 1);
+  return last.substr(0, last.find('['));
+}
+
+std::string message_of(const sdf::Error &e) {
+  std::string message = trim(e.Message());
+  // For unknown elements sdformat adds what it would have done under a lenient policy.
+  static const std::regex copying(R"(\s*Copying\[.*\] as children of \[.*\]\.$)");
+  if (std::regex_search(message, copying)) {
+    message = std::regex_replace(message, copying, "") +
+              " (custom elements need a namespace prefix, e.g. <my:element>)";
+  }
+  return message;
+}
+
+// sdformat also returns an error for every element enclosing a failed one ("Error reading
+// element <world>"); those add nothing, so only the innermost located errors are reported.
+[[noreturn]] void throw_sdf_errors(const sdf::Errors &errors,
+                                   const std::vector<std::string> &console_errors,
+                                   const std::string &file) {
+  std::string details;
+  for (const auto &c : console_errors) details += (details.empty() ? "" : "; ") + c;
+  const auto file_of = [&](const sdf::Error &e) {
+    return e.FilePath() && !e.FilePath()->empty() ? *e.FilePath() : file;
+  };
+
+  std::vector<const sdf::Error *> located;
+  for (const auto &e : errors) {
+    if (!e.LineNumber()) continue;
+    const std::string path = e.XmlPath().value_or("");
+    const bool encloses_another = std::any_of(errors.begin(), errors.end(), [&](const auto &o) {
+      const std::string other = o.XmlPath().value_or("");
+      return &o != &e && !path.empty() && other.size() > path.size() && other.starts_with(path);
+    });
+    if (!encloses_another) located.push_back(&e);
+  }
+
+  const std::string lead = "sdformat could not load the world: ";
+  if (located.empty()) {
+    // E.g. malformed XML: the returned error only says "Unable to read file", while the console
+    // got the parser's message with the line.
+    std::optional<int> line;
+    static const std::regex line_number("Line number=([0-9]+)");
+    std::smatch m;
+    if (std::regex_search(details, m, line_number) && std::stoi(m[1]) > 0) {
+      line = std::stoi(m[1]);
+    }
+    const std::string message = details.empty() ? message_of(errors.front()) : details;
+    throw InputError(
+        error_text(file_of(errors.front()), line, element_of(errors.front()), lead + message));
+  }
+  std::string text;
+  bool details_used = false;
+  for (const sdf::Error *e : located) {
+    std::string message = message_of(*e);
+    // The console explains why an element could not be read (e.g. "Unable to set value").
+    if (!details_used && !details.empty() && e->Code() == sdf::ErrorCode::ELEMENT_INVALID) {
+      message += " (" + details + ")";
+      details_used = true;
+    }
+    if (!text.empty()) text += "\n";
+    text += error_text(file_of(*e), e->LineNumber(), element_of(*e),
+                       (text.empty() ? lead : "") + message);
+  }
+  throw InputError(text);
+}
+
+Vec3 to_eigen(const ignition::math::Vector3d &v) { return {v.X(), v.Y(), v.Z()}; }
+
+Pose to_eigen(const ignition::math::Pose3d &p) {
+  Pose out = Pose::Identity();
+  out.translation() = to_eigen(p.Pos());
+  out.linear() = Eigen::Quaterniond(p.Rot().W(), p.Rot().X(), p.Rot().Y(), p.Rot().Z())
+                     .normalized()
+                     .toRotationMatrix();
+  return out;
+}
+
+// Resolves to the object's default frame: the world for top-level models, the parent model for
+// nested models and links, the link for collisions (resolving straight to "world" fails in
+// sdformat 12 for anything below a model).
+template <typename T>
+Pose resolve_pose(const T &object, const std::string &file) {
+  ignition::math::Pose3d pose;
+  const sdf::Errors errors = object.SemanticPose().Resolve(pose);
+  if (!errors.empty()) {
+    fail_at(object.Element(), file, "cannot resolve the pose: " + trim(errors.front().Message()));
+  }
+  return to_eigen(pose);
+}
+
+class SceneReader {
+ public:
+  SceneReader(const std::string &file, WorldConfig &config) : file_(file), config_(config) {}
+
+  void read_model(const sdf::Model &model, const Pose &parent_pose, bool parent_static,
+                  const std::string &scope) {
+    const std::string name = scope.empty() ? model.Name() : scope + "::" + model.Name();
+    // A model inside a static model cannot move either.
+    const bool is_static = parent_static || model.Static();
+    const Pose pose = parent_pose * resolve_pose(model, file_);
+    if (!is_static && model.LinkCount() > 0) {
+      config_.warnings.push_back(location_prefix(model.Element(), file_) + "model '" + name +
+                                 "' is not static: it is not simulated yet (neither a boundary "
+                                 "nor a rigid body), its collisions are ignored");
+    }
+    for (uint64_t l = 0; l < model.LinkCount(); ++l) {
+      const sdf::Link &link = *model.LinkByIndex(l);
+      const Pose link_pose = pose * resolve_pose(link, file_);
+      for (uint64_t c = 0; c < link.CollisionCount(); ++c) {
+        read_collision(*link.CollisionByIndex(c), link_pose, is_static, name, link.Name());
+      }
+    }
+    for (uint64_t m = 0; m < model.ModelCount(); ++m) {
+      read_model(*model.ModelByIndex(m), pose, is_static, name);
+    }
+  }
+
+ private:
+  void read_collision(const sdf::Collision &collision, const Pose &link_pose, bool is_static,
+                      const std::string &model, const std::string &link) {
+    const std::string what =
+        "collision '" + collision.Name() + "' of link '" + link + "' in model '" + model + "'";
+    const sdf::Geometry &geom = *collision.Geom();
+    if (geom.Type() == sdf::GeometryType::MESH) {
+      fail_at(geom.MeshShape()->Element(), file_,
+              "mesh '" + geom.MeshShape()->Uri() + "' of " + what +
+                  ": meshes are not supported yet (use box, sphere, cylinder, capsule, ellipsoid "
+                  "or plane)");
+    }
+    if (!is_static) return;
+
+    Collision out;
+    out.model = model;
+    out.link = link;
+    out.name = collision.Name();
+    out.pose = link_pose * resolve_pose(collision, file_);
+    out.location = where(collision.Element(), file_);
+    const auto require = [&](bool ok, const sdf::ElementPtr &elem, const std::string &message) {
+      if (!ok) fail_at(elem, file_, what + ": " + message);
+    };
+    switch (geom.Type()) {
+      case sdf::GeometryType::BOX: {
+        const Vec3 size = to_eigen(geom.BoxShape()->Size());
+        require(size.allFinite() && (size.array() > 0).all(), geom.BoxShape()->Element(),
+                "size must be positive on every axis");
+        out.shape = Box{size};
+        break;
+      }
+      case sdf::GeometryType::SPHERE: {
+        const double r = geom.SphereShape()->Radius();
+        require(std::isfinite(r) && r > 0, geom.SphereShape()->Element(),
+                "radius must be positive");
+        out.shape = Sphere{r};
+        break;
+      }
+      case sdf::GeometryType::CYLINDER: {
+        const double r = geom.CylinderShape()->Radius(), len = geom.CylinderShape()->Length();
+        require(std::isfinite(r) && r > 0 && std::isfinite(len) && len > 0,
+                geom.CylinderShape()->Element(), "radius and length must be positive");
+        out.shape = Cylinder{r, len};
+        break;
+      }
+      case sdf::GeometryType::CAPSULE: {
+        const double r = geom.CapsuleShape()->Radius(), len = geom.CapsuleShape()->Length();
+        require(std::isfinite(r) && r > 0 && std::isfinite(len) && len >= 0,
+                geom.CapsuleShape()->Element(), "radius must be positive and length >= 0");
+        out.shape = Capsule{r, len};
+        break;
+      }
+      case sdf::GeometryType::ELLIPSOID: {
+        const Vec3 radii = to_eigen(geom.EllipsoidShape()->Radii());
+        require(radii.allFinite() && (radii.array() > 0).all(), geom.EllipsoidShape()->Element(),
+                "radii must be positive");
+        out.shape = Ellipsoid{radii};
+        break;
+      }
+      case sdf::GeometryType::PLANE: {
+        // <size> is ignored on purpose: planes are infinite for us.
+        const Vec3 normal = to_eigen(geom.PlaneShape()->Normal());
+        require(normal.allFinite() && normal.norm() > 0, geom.PlaneShape()->Element(),
+                "normal must be a non-zero vector");
+        out.shape = Plane{normal.normalized()};
+        break;
+      }
+      case sdf::GeometryType::HEIGHTMAP:
+        fail_at(geom.HeightmapShape()->Element(), file_,
+                what + ": heightmap collisions are not supported");
+      default: {
+        // Polylines and <empty/> both load as EMPTY; name what was written.
+        sdf::ElementPtr elem = geom.Element();
+        if (elem && elem->GetFirstElement()) elem = elem->GetFirstElement();
+        const std::string kind = elem ? elem->GetName() : "geometry";
+        if (!elem) elem = collision.Element();
+        fail_at(elem, file_,
+                what + ": " +
+                    (kind == "empty" || kind == "geometry"
+                         ? std::string("an empty geometry has no shape to use as a boundary")
+                         : "<" + kind + "> collisions are not supported"));
+      }
+    }
+    config_.static_collisions.push_back(std::move(out));
+  }
+
+  const std::string &file_;
+  WorldConfig &config_;
+};
+
+template <typename E>
+void read_enum(const PluginElement &parent, std::string_view name, E &out,
+               std::initializer_list<std::pair<std::string_view, E>> names) {
+  if (const auto e = parent.child(name)) out = e->to_enum(names);
+}
+
+void read_number(const PluginElement &parent, std::string_view name, double &out,
+                 const Range &range) {
+  if (const auto e = parent.child(name)) out = e->to_double(range);
+}
+
+Block read_block(const PluginElement &b) {
+  b.expect_attributes({});
+  b.expect_children({"min", "max"});
+  const auto min = b.child("min"), max = b.child("max");
+  if (!min) b.fail_missing("min");
+  if (!max) b.fail_missing("max");
+  Block block{min->to_vec3(), max->to_vec3()};
+  if (!(block.min.array() < block.max.array()).all()) {
+    b.fail("min must be < max on every axis, got min '" + min->text() + "', max '" + max->text() +
+           "'");
+  }
+  block.location = b.where();
+  return block;
+}
+
+void read_fluids(const PluginElement &plugin, WorldConfig &config) {
+  std::map<std::string, std::string> seen;  // name -> where
+  for (const auto &f : plugin.children("fluid")) {
+    f.expect_attributes({"name"});
+    f.expect_children({"density", "viscosity"}, {"block"});
+    FluidPhase phase;
+    const auto name = f.attribute("name");
+    if (!name || name->empty()) {
+      f.fail("the name attribute is required, e.g. <fluid name=\"water\">");
+    }
+    if (const auto [it, fresh] = seen.emplace(*name, f.where()); !fresh) {
+      f.fail("duplicate fluid name '" + *name + "' (first defined at " + it->second + ")");
+    }
+    phase.name = *name;
+    read_number(f, "density", phase.density, kPositive);
+    read_number(f, "viscosity", phase.viscosity, kNonNegative);
+    for (const auto &b : f.children("block")) phase.blocks.push_back(read_block(b));
+    if (phase.blocks.empty()) f.fail("fluid '" + phase.name + "' needs at least one <block>");
+    config.fluids.push_back(std::move(phase));
+  }
+  if (config.fluids.empty()) plugin.fail_missing("fluid");
+}
+
+void read_plugin(const PluginElement &plugin, WorldConfig &config) {
+  plugin.expect_children({"particle_radius", "solver", "kernel", "cfl", "max_time_step",
+                          "min_time_step", "max_density_error", "max_divergence_error",
+                          "max_iterations", "xsph", "speed_of_sound", "end_time", "output"},
+                         {"fluid"});
+  SolverConfig &s = config.solver;
+  const auto radius = plugin.child("particle_radius");
+  if (!radius) plugin.fail_missing("particle_radius");
+  s.particle_radius = radius->to_double(kPositive);
+  read_enum(plugin, "solver", s.solver,
+            {{"dfsph", SolverKind::dfsph}, {"wcsph", SolverKind::wcsph}});
+  read_enum(plugin, "kernel", s.kernel,
+            {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}});
+  read_number(plugin, "cfl", s.cfl, Range{0, 1, true, false});
+  read_number(plugin, "max_time_step", s.max_time_step, kPositive);
+  read_number(plugin, "min_time_step", s.min_time_step, kPositive);
+  if (s.min_time_step > s.max_time_step) {
+    const auto at = plugin.child("min_time_step") ? plugin.child("min_time_step")
+                                                  : plugin.child("max_time_step");
+    std::ostringstream message;
+    message << "min_time_step (" << s.min_time_step << " s) must be <= max_time_step ("
+            << s.max_time_step << " s)";
+    at->fail(message.str());
+  }
+  read_number(plugin, "max_density_error", s.max_density_error, kPositive);
+  read_number(plugin, "max_divergence_error", s.max_divergence_error, kPositive);
+  if (const auto e = plugin.child("max_iterations")) {
+    s.max_iterations = e->to_int();
+    if (s.max_iterations < 1) e->fail("must be >= 1, got " + e->text());
+  }
+  read_number(plugin, "xsph", s.xsph, Range{0, 1, false, false});
+  read_number(plugin, "speed_of_sound", s.speed_of_sound, kNonNegative);
+  read_number(plugin, "end_time", config.end_time, kPositive);
+  read_fluids(plugin, config);
+  if (const auto output = plugin.child("output")) {
+    output->expect_attributes({});
+    output->expect_children({"rate"});
+    read_number(*output, "rate", config.output.rate, kPositive);
+  }
+}
+
+}  // namespace
+
+WorldConfig load_world(const std::string &path) {
+  namespace fs = std::filesystem;
+  // Absolute first: sdformat resolves a bare "world.sdf" to its own spec file.
+  const std::string file = fs::absolute(fs::path(path)).lexically_normal().string();
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw InputError(file + ": no such file");
+  // A directory would be read as a model directory (model.config).
+  if (!fs::is_regular_file(file, ec)) throw InputError(file + ": not a regular file");
+
+  sdf::Root root;
+  sdf::Errors errors;
+  std::vector<std::string> console_errors, console_warnings;
+  {
+    sdf::ParserConfig parser = sdf::ParserConfig::GlobalConfig();
+    // Default is to silently copy unknown elements: a typo like <statc> would be ignored.
+    parser.SetUnrecognizedElementsPolicy(sdf::EnforcementPolicy::ERR);
+    ConsoleCapture capture;
+    errors = root.Load(file, parser);
+    console_errors = capture.messages("Error");
+    console_warnings = capture.messages("Warning");
+  }
+  if (!errors.empty()) throw_sdf_errors(errors, console_errors, file);
+
+  if (root.WorldCount() == 0) {
+    const auto line = root.Element() ? root.Element()->LineNumber() : std::nullopt;
+    throw InputError(error_text(
+        file, line, "world", "the file has no world (a hydrolink file must contain exactly one)"));
+  }
+  if (root.WorldCount() > 1) {
+    fail_at(root.WorldByIndex(1)->Element(), file,
+            "a hydrolink file must contain exactly one world, this is the second");
+  }
+  const sdf::World &world = *root.WorldByIndex(0);
+  const sdf::ElementPtr world_elem = world.Element();
+
+  WorldConfig config;
+  config.file = file;
+  config.name = world.Name();
+  for (const auto &w : console_warnings) config.warnings.push_back(file + ": sdformat: " + w);
+
+  config.gravity = to_eigen(world.Gravity());
+  if (!config.gravity.allFinite()) {
+    if (world_elem->HasElement("gravity")) {
+      fail_at(world_elem->GetElement("gravity"), file, "must be three finite numbers");
+    }
+    throw InputError(error_text(file, std::nullopt, "gravity", "must be three finite numbers"));
+  }
+
+  sdf::ElementPtr plugin;
+  for (auto e = world_elem->GetFirstElement(); e; e = e->GetNextElement()) {
+    if (e->GetName() != "plugin" || !e->HasAttribute("name") ||
+        e->GetAttribute("name")->GetAsString() != kPluginName) {
+      continue;
+    }
+    if (plugin) {
+      fail_at(e, file,
+              std::string("a second ") + kPluginName +
+                  " plugin; a world takes exactly one (first at " + where(plugin, file) + ")");
+    }
+    plugin = e;
+  }
+  if (!plugin) {
+    throw InputError(error_text(file, world_elem->LineNumber(), "plugin",
+                                "world '" + world.Name() + "' has no <plugin name=\"" +
+                                    kPluginName + "\"> (its filename attribute may be anything)"));
+  }
+  read_plugin(PluginElement::from_plugin(plugin, file), config);
+
+  SceneReader scene(file, config);
+  for (uint64_t m = 0; m < world.ModelCount(); ++m) {
+    scene.read_model(*world.ModelByIndex(m), Pose::Identity(), false, "");
+  }
+  return config;
+}
+
+}  // namespace hydrolink::scene

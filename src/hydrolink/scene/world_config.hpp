@@ -1,0 +1,93 @@
+// Plain, read-only description of a world as read from its SDF file: the fluid plugin's
+// parameters and every static collision shape. Built once by load_world(), never changed
+// during a run.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace hydrolink::scene {
+
+using Vec3 = Eigen::Vector3d;
+using Pose = Eigen::Isometry3d;
+
+// Shapes, in the collision's own frame, as SDF defines them.
+struct Box {
+  Vec3 size;  // full edge lengths, centred on the origin
+};
+struct Sphere {
+  double radius;
+};
+struct Cylinder {
+  double radius;
+  double length;  // along local z, centred
+};
+struct Capsule {
+  double radius;
+  double length;  // of the cylindrical part, along local z, centred
+};
+struct Ellipsoid {
+  Vec3 radii;
+};
+struct Plane {
+  Vec3 normal;  // unit, in the collision frame; the plane passes through the origin
+};
+using Shape = std::variant<Box, Sphere, Cylinder, Capsule, Ellipsoid, Plane>;
+
+struct Collision {
+  std::string model, link, name;
+  Pose pose = Pose::Identity();  // collision frame in world coordinates
+  Shape shape;
+  std::string location{};  // "FILE:LINE" of the <collision>, for error messages
+};
+
+enum class SolverKind { dfsph, wcsph };
+enum class KernelKind { cubic, wendland };
+
+struct Block {
+  Vec3 min, max;
+  std::string location{};  // "FILE:LINE" of the <block>, for error messages
+};
+
+struct FluidPhase {
+  std::string name;
+  double density = 1000.0;     // kg/m^3
+  double viscosity = 1e-6;     // kinematic, m^2/s
+  std::vector<Block> blocks;
+};
+
+struct SolverConfig {
+  double particle_radius = 0.0;        // m, required
+  SolverKind solver = SolverKind::dfsph;
+  KernelKind kernel = KernelKind::cubic;
+  double cfl = 0.4;
+  double max_time_step = 0.005;         // s
+  double min_time_step = 1e-5;          // s
+  double max_density_error = 0.01;      // percent, average over particles
+  double max_divergence_error = 0.1;    // percent per second-step, DFSPH
+  int max_iterations = 100;
+  double xsph = 0.05;                   // XSPH velocity smoothing coefficient, dimensionless
+  double speed_of_sound = 0.0;          // m/s, WCSPH; 0: 10x the free-fall speed of the fluid
+  double tait_exponent = 7.0;           // WCSPH
+};
+
+struct OutputConfig {
+  double rate = 25.0;  // frames per simulated second
+};
+
+struct WorldConfig {
+  std::string file;            // absolute path of the SDF file
+  std::string name;            // world name
+  Vec3 gravity{0, 0, -9.8};
+  double end_time = 1.0;       // s; default for `run` without --until
+  SolverConfig solver;
+  std::vector<FluidPhase> fluids;
+  OutputConfig output;
+  std::vector<Collision> static_collisions;
+  std::vector<std::string> warnings;  // e.g. non-static models that are not simulated yet
+};
+
+}  // namespace hydrolink::scene

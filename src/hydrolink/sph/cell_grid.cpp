@@ -1,0 +1,116 @@
+#include "hydrolink/sph/cell_grid.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <tuple>
+
+namespace hydrolink::sph {
+namespace {
+
+std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits -> every third bit of 63
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+// Coordinates wrap every 2^21 cells; cells that share a key are told apart by coordinate.
+std::uint64_t morton_key(CellCoord c) {
+  auto u = [](std::int32_t i) { return static_cast<std::uint64_t>(i) + (1u << 20); };
+  return spread_bits(u(c.x)) | spread_bits(u(c.y)) << 1 | spread_bits(u(c.z)) << 2;
+}
+
+std::uint32_t hash(CellCoord c) {
+  return static_cast<std::uint32_t>(c.x) * 73856093u ^ static_cast<std::uint32_t>(c.y) * 19349663u ^
+         static_cast<std::uint32_t>(c.z) * 83492791u;
+}
+
+auto as_tuple(const CellCoord &c) { return std::tie(c.x, c.y, c.z); }
+
+}  // namespace
+
+CellCoord CellGrid::cell_of(const Vec3f &p) const {
+  // Non-finite or absurd coordinates (a diverged particle, reported later by the time-step
+  // check) go to one far cell instead of overflowing the integer conversion.
+  auto coord = [&](float v) {
+    const float f = std::floor(v * inv_cell_size_);
+    return static_cast<std::int32_t>(f > -1e9f && f < 1e9f ? f : 1e9f);
+  };
+  return {coord(p.x()), coord(p.y()), coord(p.z())};
+}
+
+const std::vector<std::uint32_t> &CellGrid::sort_order(std::span<const Vec3f> points) {
+  const std::size_t n = points.size();
+  coords_.resize(n);
+  keys_.resize(n);
+  order_.resize(n);
+  keys_tmp_.resize(n);
+  order_tmp_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    coords_[i] = cell_of(points[i]);
+    keys_[i] = morton_key(coords_[i]);
+    order_[i] = static_cast<std::uint32_t>(i);
+  }
+  // LSD radix sort, 8 bits a pass; passes in which every key has the same digit are skipped.
+  std::uint64_t all_or = 0, all_and = ~0ull;
+  for (std::uint64_t k : keys_) all_or |= k, all_and &= k;
+  const std::uint64_t varying = all_or ^ all_and;
+  for (int shift = 0; shift < 64; shift += 8) {
+    if (((varying >> shift) & 0xff) == 0) continue;
+    std::array<std::uint32_t, 257> start{};
+    for (std::uint64_t k : keys_) ++start[((k >> shift) & 0xff) + 1];
+    for (int d = 0; d < 256; ++d) start[d + 1] += start[d];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t dst = start[(keys_[i] >> shift) & 0xff]++;
+      keys_tmp_[dst] = keys_[i];
+      order_tmp_[dst] = order_[i];
+    }
+    keys_.swap(keys_tmp_);
+    order_.swap(order_tmp_);
+  }
+  // Distinct cells 2^21 apart share a key: order such runs by coordinate (rare).
+  for (std::size_t b = 0; b < n;) {
+    std::size_t e = b + 1;
+    bool mixed = false;
+    while (e < n && keys_[e] == keys_[b]) mixed |= !(coords_[order_[e]] == coords_[order_[b]]), ++e;
+    if (mixed)
+      std::stable_sort(order_.begin() + b, order_.begin() + e, [&](std::uint32_t i, std::uint32_t j) {
+        return as_tuple(coords_[i]) < as_tuple(coords_[j]);
+      });
+    b = e;
+  }
+  return order_;
+}
+
+void CellGrid::index(std::span<const Vec3f> points) {
+  cells_.clear();
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    const CellCoord c = cell_of(points[i]);
+    if (cells_.empty() || !(cells_.back().coord == c)) cells_.push_back({c, {i, i}});
+    cells_.back().range.end = i + 1;
+  }
+  const std::uint32_t capacity = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2));
+  mask_ = capacity - 1;
+  table_.assign(capacity, 0);
+  for (std::uint32_t k = 0; k < cells_.size(); ++k) {
+    std::uint32_t s = hash(cells_[k].coord) & mask_;
+    while (table_[s] != 0) s = (s + 1) & mask_;
+    table_[s] = k + 1;
+  }
+}
+
+IndexRange CellGrid::find(CellCoord c) const {
+  if (cells_.empty()) return {};
+  for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
+    const std::uint32_t k = table_[s];
+    if (k == 0) return {};
+    if (cells_[k - 1].coord == c) return cells_[k - 1].range;
+  }
+}
+
+}  // namespace hydrolink::sph

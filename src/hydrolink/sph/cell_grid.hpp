@@ -1,0 +1,59 @@
+// Compact hashing over an unbounded uniform grid (Ihmsen et al. 2011, "A parallel SPH
+// implementation on multi-core CPUs", Sec. 4): only occupied cells are stored, in a table
+// addressed by a hash of the integer cell coordinates, so the cost does not depend on how far
+// apart the particles are. Points are kept sorted along a z-order (Morton) curve of their cells,
+// which makes every cell a contiguous index range and neighbouring cells close in memory.
+#pragma once
+
+#include "hydrolink/sph/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hydrolink::sph {
+
+struct CellCoord {
+  std::int32_t x, y, z;
+  bool operator==(const CellCoord &) const = default;
+};
+
+struct IndexRange {
+  std::uint32_t begin = 0, end = 0;
+};
+
+class CellGrid {
+ public:
+  explicit CellGrid(float cell_size) : cell_size_(cell_size), inv_cell_size_(1.0f / cell_size) {}
+
+  float cell_size() const { return cell_size_; }
+  CellCoord cell_of(const Vec3f &p) const;
+
+  // The stable order that sorts the points by cell along the z-order curve.
+  const std::vector<std::uint32_t> &sort_order(std::span<const Vec3f> points);
+  // Builds the cell table over points that are already in the order sort_order() gives.
+  void index(std::span<const Vec3f> points);
+
+  std::size_t cell_count() const { return cells_.size(); }
+  CellCoord cell_coord(std::size_t k) const { return cells_[k].coord; }
+  IndexRange cell_range(std::size_t k) const { return cells_[k].range; }
+  // The points in cell c; empty when the cell holds none.
+  IndexRange find(CellCoord c) const;
+
+ private:
+  struct Cell {
+    CellCoord coord;
+    IndexRange range;
+  };
+  float cell_size_, inv_cell_size_;
+  std::vector<Cell> cells_;
+  std::vector<std::uint32_t> table_;  // cell index + 1, 0 = empty slot
+  std::uint32_t mask_ = 0;
+  // sort scratch
+  std::vector<std::uint64_t> keys_, keys_tmp_;
+  std::vector<std::uint32_t> order_, order_tmp_;
+  std::vector<CellCoord> coords_;
+};
+
+}  // namespace hydrolink::sph

@@ -1,0 +1,82 @@
+// SPH smoothing kernels in 3D with compact support radius h (= 4 particle radii here).
+//   Cubic spline: Monaghan (1992), "Smoothed particle hydrodynamics", ARA&A 30, eq. (2.6),
+//     written on the support radius as in Koschier et al. (2019), "SPH Techniques for the Physics
+//     Based Simulation of Fluids and Solids", eq. (4)/(5).
+//   Wendland C2: Wendland (1995); 3D normalisation from Dehnen & Aly (2012), MNRAS 425, Table 1.
+// Both are called with the distance vector r = x_i - x_j and are inlined into the solver loops.
+#pragma once
+
+#include "hydrolink/sph/types.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <variant>
+
+namespace hydrolink::sph {
+
+class CubicKernel {
+ public:
+  explicit CubicKernel(float h)
+      : h_(h), inv_h_(1.0f / h), k_(8.0f / (std::numbers::pi_v<float> * h * h * h)),
+        l_(48.0f / (std::numbers::pi_v<float> * h * h * h)) {}
+
+  float support() const { return h_; }
+
+  float value(float r) const {
+    const float q = r * inv_h_;
+    if (q >= 1.0f) return 0.0f;
+    if (q <= 0.5f) return k_ * (6.0f * q * q * (q - 1.0f) + 1.0f);
+    const float s = 1.0f - q;
+    return k_ * 2.0f * s * s * s;
+  }
+
+  // (dW/dr) / r, so that grad W(r) = gradient_factor(|r|) * r.
+  float gradient_factor(float r) const {
+    const float q = r * inv_h_;
+    if (q >= 1.0f || r < 1e-9f * h_) return 0.0f;
+    const float scale = inv_h_ / r;
+    if (q <= 0.5f) return l_ * q * (3.0f * q - 2.0f) * scale;
+    const float s = 1.0f - q;
+    return -l_ * s * s * scale;
+  }
+
+  Vec3f gradient(const Vec3f &r) const { return gradient_factor(r.norm()) * r; }
+
+ private:
+  float h_, inv_h_, k_, l_;
+};
+
+class WendlandKernel {
+ public:
+  explicit WendlandKernel(float h)
+      : h_(h), inv_h_(1.0f / h), k_(21.0f / (2.0f * std::numbers::pi_v<float> * h * h * h)) {}
+
+  float support() const { return h_; }
+
+  // W = k (1-q)^4 (1+4q)
+  float value(float r) const {
+    const float q = r * inv_h_;
+    if (q >= 1.0f) return 0.0f;
+    const float s = 1.0f - q;
+    const float s2 = s * s;
+    return k_ * s2 * s2 * (1.0f + 4.0f * q);
+  }
+
+  // dW/dq = -20 k q (1-q)^3; returns (dW/dr) / r.
+  float gradient_factor(float r) const {
+    const float q = r * inv_h_;
+    if (q >= 1.0f || r < 1e-9f * h_) return 0.0f;
+    const float s = 1.0f - q;
+    return -20.0f * k_ * s * s * s * inv_h_ * inv_h_;
+  }
+
+  Vec3f gradient(const Vec3f &r) const { return gradient_factor(r.norm()) * r; }
+
+ private:
+  float h_, inv_h_, k_;
+};
+
+// The kernel is chosen once per run; stages std::visit it and run a loop specialised for it.
+using AnyKernel = std::variant<CubicKernel, WendlandKernel>;
+
+}  // namespace hydrolink::sph

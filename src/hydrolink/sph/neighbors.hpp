@@ -1,0 +1,57 @@
+// Neighbour lists of the fluid particles, towards other fluid particles and towards boundary
+// particles, each entry carrying its kernel gradient so that the solver iterations never
+// evaluate the kernel again. Built once per step from two CellGrids whose cell size is the
+// kernel support.
+#pragma once
+
+#include "hydrolink/sph/cell_grid.hpp"
+#include "hydrolink/sph/types.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hydrolink::sph {
+
+// grad W(x_i - x_j) = grad_factor * (x_i - x_j): four bytes instead of twelve per pair.
+struct FluidPair {
+  std::uint32_t j;
+  float grad_factor;
+};
+// For boundary pairs the boundary particle's volume is folded in: V_b grad W = factor * (x_i - x_b).
+struct BoundaryPair {
+  std::uint32_t b;
+  float volume_grad_factor;
+};
+
+template <class Pair>
+class PairLists {
+ public:
+  std::span<const Pair> of(std::size_t i) const { return {begin_[i], count_[i]}; }
+  std::size_t particle_count() const { return count_.size(); }
+  std::size_t pair_count() const;
+
+  // Filled by find_neighbors(): one buffer per thread, each particle's pairs contiguous.
+  void reset(std::size_t particles, int threads);
+  std::vector<Pair> &buffer(int thread) { return buffers_[thread]; }
+  void record(std::size_t i, int thread, std::uint32_t first, std::uint32_t count);
+  void finish();
+
+ private:
+  std::vector<std::vector<Pair>> buffers_;
+  std::vector<int> thread_;
+  std::vector<std::uint32_t> first_, count_;
+  std::vector<const Pair *> begin_;
+};
+
+struct Neighbors {
+  PairLists<FluidPair> fluid;
+  PairLists<BoundaryPair> boundary;
+};
+
+template <class Kernel>
+void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, const CellGrid &fluid_grid,
+                    std::span<const Vec3f> xb, std::span<const float> volume_b,
+                    const CellGrid &boundary_grid, Neighbors &out);
+
+}  // namespace hydrolink::sph

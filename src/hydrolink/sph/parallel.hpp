@@ -1,0 +1,57 @@
+// Parallel loops and reductions whose results do not depend on the thread count: sums are
+// taken over fixed blocks in a fixed order, so a run is bit-identical for any --threads.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace hydrolink::sph {
+
+inline constexpr std::size_t kReductionBlock = 2048;
+
+// Sum of f(i) for i in [0, n), in double, deterministic.
+template <class F>
+double deterministic_sum(std::size_t n, F &&f) {
+  const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
+  std::vector<double> partial(blocks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double s = 0.0;
+    const std::size_t end = std::min(n, (b + 1) * kReductionBlock);
+    for (std::size_t i = b * kReductionBlock; i < end; ++i) s += f(i);
+    partial[b] = s;
+  }
+  double total = 0.0;
+  for (double p : partial) total += p;
+  return total;
+}
+
+// Index of the largest f(i) (the first one on ties); n must be > 0. NaN counts as largest so
+// that a diverged particle is the one reported.
+template <class F>
+std::size_t deterministic_argmax(std::size_t n, F &&f) {
+  const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
+  std::vector<std::size_t> best(blocks);
+  auto larger = [](float a, float b) { return (a != a && b == b) || a > b; };
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t end = std::min(n, (b + 1) * kReductionBlock);
+    std::size_t k = b * kReductionBlock;
+    float vk = f(k);
+    for (std::size_t i = k + 1; i < end; ++i) {
+      const float vi = f(i);
+      if (larger(vi, vk)) k = i, vk = vi;
+    }
+    best[b] = k;
+  }
+  std::size_t k = best[0];
+  float vk = f(k);
+  for (std::size_t b = 1; b < blocks; ++b) {
+    const float vb = f(best[b]);
+    if (larger(vb, vk)) k = best[b], vk = vb;
+  }
+  return k;
+}
+
+}  // namespace hydrolink::sph

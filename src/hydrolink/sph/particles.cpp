@@ -1,0 +1,60 @@
+#include "hydrolink/sph/particles.hpp"
+
+#include <tuple>
+
+namespace hydrolink::sph {
+namespace {
+
+auto all_arrays(FluidParticles &p) {
+  return std::tie(p.x, p.v, p.a, p.density, p.pressure, p.mass, p.rest_density, p.viscosity,
+                  p.warm_density, p.warm_divergence, p.id, p.phase);
+}
+
+template <class T>
+void permute_array(std::vector<T> &a, std::span<const std::uint32_t> order, std::vector<T> &tmp) {
+  tmp.resize(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = a[order[i]];
+  a.swap(tmp);
+}
+
+}  // namespace
+
+void FluidParticles::add(const Vec3f &position, float m, float rho0, float nu,
+                         std::uint8_t phase_index) {
+  id.push_back(static_cast<std::int32_t>(x.size()));
+  x.push_back(position);
+  v.push_back(Vec3f::Zero());
+  a.push_back(Vec3f::Zero());
+  density.push_back(rho0);
+  pressure.push_back(0.0f);
+  mass.push_back(m);
+  rest_density.push_back(rho0);
+  viscosity.push_back(nu);
+  warm_density.push_back(0.0f);
+  warm_divergence.push_back(0.0f);
+  phase.push_back(phase_index);
+}
+
+void FluidParticles::permute(std::span<const std::uint32_t> order) {
+  std::apply(
+      [&](auto &...arrays) {
+        (
+            [&](auto &array) {
+              std::remove_reference_t<decltype(array)> tmp;
+              permute_array(array, order, tmp);
+            }(arrays),
+            ...);
+      },
+      all_arrays(*this));
+}
+
+void FluidParticles::remove_if(const std::vector<bool> &remove) {
+  std::vector<std::uint32_t> keep;
+  for (std::uint32_t i = 0; i < remove.size(); ++i)
+    if (!remove[i]) keep.push_back(i);
+  permute(keep);
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(id.size()); ++i) id[i] = i;
+}
+
+}  // namespace hydrolink::sph

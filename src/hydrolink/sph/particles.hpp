@@ -1,0 +1,36 @@
+// Structure-of-arrays state of the fluid particles. Everything that persists from one step to
+// the next lives here, so that reordering the particles for cache locality is one call.
+#pragma once
+
+#include "hydrolink/sph/types.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hydrolink::sph {
+
+struct FluidParticles {
+  std::vector<Vec3f> x;          // position, m
+  std::vector<Vec3f> v;          // velocity, m/s
+  std::vector<Vec3f> a;          // non-pressure acceleration of the current step, m/s^2
+  std::vector<float> density;    // SPH density, kg/m^3
+  std::vector<float> pressure;   // Pa
+  std::vector<float> mass;       // kg
+  std::vector<float> rest_density;
+  std::vector<float> viscosity;  // kinematic, m^2/s
+  // Pressure over density squared (p / rho^2) of the last step's DFSPH solves: warm start.
+  std::vector<float> warm_density;
+  std::vector<float> warm_divergence;
+  std::vector<std::int32_t> id;  // stable across reorders; output order key
+  std::vector<std::uint8_t> phase;
+
+  std::size_t size() const { return x.size(); }
+  void add(const Vec3f &position, float m, float rho0, float nu, std::uint8_t phase_index);
+  // Reorders every array: new[i] = old[order[i]].
+  void permute(std::span<const std::uint32_t> order);
+  // Keeps the particles whose flag is false.
+  void remove_if(const std::vector<bool> &remove);
+};
+
+}  // namespace hydrolink::sph

@@ -1,0 +1,45 @@
+// One fluid simulation: immutable model, mutable particle state, and a step that reads as the
+// list of its stages. No global state: any number of simulations can live in one process.
+#pragma once
+
+#include "hydrolink/sph/boundary_view.hpp"
+#include "hydrolink/sph/cell_grid.hpp"
+#include "hydrolink/sph/model.hpp"
+#include "hydrolink/sph/neighbors.hpp"
+#include "hydrolink/sph/particles.hpp"
+#include "hydrolink/sph/solvers/pressure_solver.hpp"
+#include "hydrolink/sph/step_context.hpp"
+
+#include <memory>
+
+namespace hydrolink::sph {
+
+class Simulation {
+ public:
+  Simulation(FluidModel model, FluidParticles particles);
+
+  // Advances by one step no longer than max_dt. Throws DivergenceError.
+  const StepStats &step(const BoundaryView &boundary, double max_dt);
+
+  const FluidModel &model() const { return model_; }
+  const FluidParticles &particles() const { return particles_; }
+  const Neighbors &neighbors() const { return neighbors_; }
+  double time() const { return time_; }
+  std::size_t steps() const { return steps_; }
+
+ private:
+  void sort_and_find_neighbors(const BoundaryView &boundary);
+
+  FluidModel model_;
+  FluidParticles particles_;
+  std::unique_ptr<PressureSolver> solver_;
+  CellGrid grid_;
+  Neighbors neighbors_;
+  Workspace work_;
+  StepStats stats_;
+  double time_ = 0.0;
+  float dt_;
+  std::size_t steps_ = 0;
+};
+
+}  // namespace hydrolink::sph

@@ -1,0 +1,104 @@
+#include "hydrolink/sph/solvers/dfsph.hpp"
+
+#include <algorithm>
+
+namespace hydrolink::sph {
+namespace {
+
+// Both solves start from half of the previous step's stiffness. The stiffness only ever grows
+// within a solve (compression is corrected, expansion is not), so a full warm start would
+// re-apply last step's collision impulses on top of this step's and pump energy into the
+// fluid; halving keeps most of the hydrostatic part and lets impulses decay geometrically.
+constexpr float kWarmStart = 0.5f;
+
+// Particles with fewer neighbours sit at the free surface (a full 3D neighbourhood at support
+// 4 r holds about 33).
+constexpr std::uint16_t kMinNeighboursForDivergence = 20;
+
+// Drho_i/Dt = sum_j m_j (v_i - v_j) . grad W_ij + rho0_i v_i . sum_b V_b grad W_ib
+// (static boundary: v_b = 0).
+inline float density_rate(const StepContext &ctx, std::int64_t i) {
+  const FluidParticles &p = ctx.particles;
+  const Vec3f xi = p.x[i], vi = p.v[i];
+  float rate = p.rest_density[i] * vi.dot(ctx.work.boundary_gradient[i]);
+  for (const FluidPair &q : ctx.neighbors.fluid.of(i))
+    rate += p.mass[q.j] * q.grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
+  return rate;
+}
+
+template <class Residual>
+void iterate(StepContext &ctx, std::vector<float> &total, int min_iterations, float tolerance,
+             float to_stiffness, Residual &&residual, int &iterations, double &error) {
+  FluidParticles &p = ctx.particles;
+  Workspace &w = ctx.work;
+  const auto n = static_cast<std::int64_t>(p.size());
+  const float dt = ctx.dt;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) total[i] *= kWarmStart;
+  apply_stiffness(ctx, total, dt);
+  w.residual.resize(n);
+  w.stiffness.resize(n);
+  for (iterations = 0;; ++iterations) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) w.residual[i] = residual(i);
+    error = mean_relative(p, w.residual);
+    if ((iterations >= min_iterations && error <= tolerance) ||
+        iterations >= ctx.model.max_iterations)
+      break;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      w.stiffness[i] = w.residual[i] * to_stiffness * w.factor[i];
+      total[i] += w.stiffness[i];
+    }
+    apply_stiffness(ctx, w.stiffness, dt);
+  }
+}
+
+}  // namespace
+
+void Dfsph::compute_factor(StepContext &ctx) {
+  FluidParticles &p = ctx.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  ctx.work.factor.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i];
+    Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
+    float sum_squares = 0.0f;
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+      const Vec3f g = (p.mass[q.j] * q.grad_factor) * (xi - p.x[q.j]);
+      sum += g;
+      sum_squares += g.squaredNorm();
+    }
+    const float denominator = sum.squaredNorm() + sum_squares;
+    // A particle without neighbours cannot be corrected.
+    ctx.work.factor[i] = denominator > 1e-12f * p.rest_density[i] ? 1.0f / denominator : 0.0f;
+  }
+}
+
+void Dfsph::correct_divergence(StepContext &ctx) {
+  compute_factor(ctx);
+  const float dt = ctx.dt;
+  auto residual = [&](std::int64_t i) {
+    if (ctx.work.neighbour_count[i] < kMinNeighboursForDivergence) return 0.0f;
+    return std::max(density_rate(ctx, i), 0.0f) * dt;  // density change over one step
+  };
+  iterate(ctx, ctx.particles.warm_divergence, 1, ctx.model.max_divergence_error, 1.0f / (dt * dt),
+          residual, ctx.stats.divergence_iterations, ctx.stats.divergence_error);
+}
+
+void Dfsph::correct_density(StepContext &ctx) {
+  FluidParticles &p = ctx.particles;
+  const float dt = ctx.dt;
+  auto residual = [&](std::int64_t i) {
+    return std::max(p.density[i] + dt * density_rate(ctx, i) - p.rest_density[i], 0.0f);
+  };
+  iterate(ctx, p.warm_density, 2, ctx.model.max_density_error, 1.0f / (dt * dt), residual,
+          ctx.stats.density_iterations, ctx.stats.density_error);
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    p.pressure[i] = (p.warm_density[i] + p.warm_divergence[i]) * p.density[i] * p.density[i];
+}
+
+}  // namespace hydrolink::sph

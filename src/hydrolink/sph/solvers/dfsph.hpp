@@ -1,0 +1,31 @@
+// Divergence-free SPH: Bender & Koschier (2015), "Divergence-free smoothed particle
+// hydrodynamics", SCA, and (2017) "Divergence-free SPH for incompressible and weakly
+// compressible fluids", IEEE TVCG 23(3).
+//   factor    alpha_i = 1 / (|sum_j m_j grad W_ij + rho0_i sum_b V_b grad W_ib|^2
+//                           + sum_j |m_j grad W_ij|^2)                   (2017, eq. 8, without
+//             the rho_i that cancels because the stiffness is kept as p / rho^2)
+//   divergence solve: beta_i = max(Drho_i/Dt, 0) alpha_i / dt until the mean density rate
+//             times dt is below max_divergence_error                        (2017, eq. 9, Alg. 2)
+//   density solve:    beta_i = max(rho*_i - rho0_i, 0) alpha_i / dt^2 with the predicted
+//             density rho*_i = rho_i + dt Drho_i/Dt, until the mean error is below
+//             max_density_error                                             (2017, eq. 11-12, Alg. 3)
+// Both solves start from half the previous step's stiffness (warm start, 2017 Sec. 4.5). As in the
+// authors' SPlisHSPlasH, a particle with fewer than 20 neighbours (free surface) takes no part in
+// the divergence solve: its kernel sum is incomplete, and it would otherwise be pulled into the
+// fluid. The physical pressure is p = (beta_density + beta_divergence) rho^2.
+#pragma once
+
+#include "hydrolink/sph/solvers/pressure_solver.hpp"
+
+namespace hydrolink::sph {
+
+class Dfsph final : public PressureSolver {
+ public:
+  void correct_divergence(StepContext &ctx) override;
+  void correct_density(StepContext &ctx) override;
+
+ private:
+  void compute_factor(StepContext &ctx);
+};
+
+}  // namespace hydrolink::sph

@@ -1,0 +1,42 @@
+// Everything a stage of the step reads or writes. Stages are free functions over it; the
+// pipeline that calls them in order is Simulation::step().
+#pragma once
+
+#include "hydrolink/sph/boundary_view.hpp"
+#include "hydrolink/sph/model.hpp"
+#include "hydrolink/sph/neighbors.hpp"
+#include "hydrolink/sph/particles.hpp"
+
+#include <vector>
+
+namespace hydrolink::sph {
+
+// Per-step scratch arrays, recomputed every step (never carried across a reorder).
+struct Workspace {
+  std::vector<Vec3f> boundary_gradient;  // sum_b V_b grad W_ib
+  std::vector<float> factor;             // DFSPH alpha_i (here without the rho_i factor)
+  std::vector<float> residual;           // density error or density rate of the iteration
+  std::vector<float> stiffness;          // p / rho^2 of the current iteration
+  std::vector<Vec3f> velocity_change;    // XSPH
+  std::vector<std::uint16_t> neighbour_count;
+};
+
+struct StepStats {
+  double dt = 0.0;
+  int density_iterations = 0;
+  int divergence_iterations = 0;
+  double density_error = 0.0;     // fraction, average, after the density solve
+  double divergence_error = 0.0;  // fraction, average, after the divergence solve
+};
+
+struct StepContext {
+  const FluidModel &model;
+  FluidParticles &particles;
+  const Neighbors &neighbors;
+  BoundaryView boundary;
+  Workspace &work;
+  StepStats &stats;
+  float dt;  // of the current step once the time step stage has run, else the previous one
+};
+
+}  // namespace hydrolink::sph

@@ -1,0 +1,1 @@
+hydrolink_test(test_load_world unit)
