@@ -8,7 +8,17 @@ function(hydrolink_test name label)
   target_compile_definitions(${name} PRIVATE
     HYDROLINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HYDROLINK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # ctest runs tests side by side (-j2): one thread each keeps OpenMP from spinning on a core
+  # another test holds. Results do not depend on the thread count.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 include(scene.cmake)
+hydrolink_test(test_kernels unit)
+hydrolink_test(test_neighbors unit)
+include(cli.cmake)
+hydrolink_test(test_hydrostatic validation)
+hydrolink_test(test_dam_break validation)
+hydrolink_test(test_free_fall validation)
+hydrolink_test(test_build unit)

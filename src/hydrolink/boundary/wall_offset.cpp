@@ -12,11 +12,13 @@ double wall_offset(const sph::AnyKernel &kernel, double d, double s) {
           return static_cast<double>(k.value(static_cast<float>(std::sqrt(x * x + y * y + z * z))));
         };
         const int nf = static_cast<int>(std::ceil(h / d)), nb = static_cast<int>(std::ceil(h / s));
-        // Fluid half-lattice seen from a particle of its first layer, in units of rho0.
+        // Fluid half-lattice seen from a particle of its first layer, in units of rho0, with the
+        // particle volume that makes the full lattice exactly rest density (see fill_blocks).
         double fluid = 0.0;
         for (int i = -nf; i <= nf; ++i)
           for (int j = -nf; j <= nf; ++j)
-            for (int l = 0; l <= nf; ++l) fluid += d * d * d * w(i * d, j * d, l * d);
+            for (int l = 0; l <= nf; ++l) fluid += w(i * d, j * d, l * d);
+        fluid /= sph::lattice_sum(k, d);
         auto layer = [&](double z) {  // sum of W over the boundary lattice at height z
           double sum = 0.0;
           for (int i = -nb; i <= nb; ++i)

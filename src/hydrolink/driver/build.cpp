@@ -19,13 +19,16 @@ sph::AnyKernel make_kernel(scene::KernelKind kind, float support) {
 }
 
 // Fills each block with particles on a cubic lattice of spacing 2 r, the outer ones a radius
-// inside the block's faces.
-sph::FluidParticles fill_blocks(const scene::WorldConfig &config, double radius) {
+// inside the block's faces. Masses make the lattice's SPH density exactly the rest density, so
+// a block starts at rest whatever the kernel.
+sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
+                                double radius) {
   sph::FluidParticles p;
   const double d = 2.0 * radius;
+  const double volume = 1.0 / sph::lattice_sum(kernel, d);
   for (std::size_t phase = 0; phase < config.fluids.size(); ++phase) {
     const scene::FluidPhase &fluid = config.fluids[phase];
-    const auto mass = static_cast<float>(fluid.density * d * d * d);
+    const auto mass = static_cast<float>(fluid.density * volume);
     for (const scene::Block &b : fluid.blocks) {
       const Eigen::Vector3i n =
           ((b.max - b.min) / d + Eigen::Vector3d::Constant(1e-6)).array().floor().cast<int>();
@@ -95,7 +98,7 @@ sph::FluidModel make_fluid_model(const scene::WorldConfig &config) {
 std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = make_fluid_model(config);
   const double r = config.solver.particle_radius;
-  sph::FluidParticles particles = fill_blocks(config, r);
+  sph::FluidParticles particles = fill_blocks(config, model.kernel, r);
   const std::size_t removed = remove_overlaps(particles, config.static_collisions, r);
   if (particles.size() == 0)
     throw scene::InputError(fmt::format(

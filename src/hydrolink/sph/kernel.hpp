@@ -76,7 +76,25 @@ class WendlandKernel {
   float h_, inv_h_, k_;
 };
 
+// Sum of W over a cubic lattice of the given spacing, seen from one of its points: what the
+// density estimate counts per unit mass in a fluid at rest on that lattice. 1 / spacing^3 would
+// be exact; the cubic spline at support 2 spacings is within 0.01 %, Wendland C2 3.4 % above.
+template <class Kernel>
+double lattice_sum(const Kernel &kernel, double spacing) {
+  const int n = static_cast<int>(std::ceil(kernel.support() / spacing));
+  double sum = 0.0;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k)
+        sum += kernel.value(static_cast<float>(spacing * std::sqrt(double(i * i + j * j + k * k))));
+  return sum;
+}
+
 // The kernel is chosen once per run; stages std::visit it and run a loop specialised for it.
 using AnyKernel = std::variant<CubicKernel, WendlandKernel>;
+
+inline double lattice_sum(const AnyKernel &kernel, double spacing) {
+  return std::visit([&](const auto &k) { return lattice_sum(k, spacing); }, kernel);
+}
 
 }  // namespace hydrolink::sph

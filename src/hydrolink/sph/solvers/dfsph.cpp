@@ -1,15 +1,20 @@
 #include "hydrolink/sph/solvers/dfsph.hpp"
 
+#include "hydrolink/sph/parallel.hpp"
+
 #include <algorithm>
 
 namespace hydrolink::sph {
 namespace {
 
-// Both solves start from half of the previous step's stiffness. The stiffness only ever grows
-// within a solve (compression is corrected, expansion is not), so a full warm start would
-// re-apply last step's collision impulses on top of this step's and pump energy into the
-// fluid; halving keeps most of the hydrostatic part and lets impulses decay geometrically.
-constexpr float kWarmStart = 0.5f;
+// Pressure can push but not pull: the solves are projected Jacobi iterations for the
+// complementarity problem rho* <= rho0, p >= 0, p (rho* - rho0) = 0. Each update uses the signed
+// error and the stiffness is projected back to >= 0, so stiffness carried over from the last
+// step (the warm start, taken whole) is taken back where the fluid no longer needs it. Signed
+// Jacobi updates need relaxation to converge; 0.5 is the factor IISPH uses (Ihmsen et al. 2014,
+// "Implicit incompressible SPH", Sec. 3.2). (With increments clamped at zero instead, a whole warm
+// start re-applies old collision impulses and the dam break blows up.)
+constexpr float kRelaxation = 0.5f;
 
 // Particles with fewer neighbours sit at the free surface (a full 3D neighbourhood at support
 // 4 r holds about 33).
@@ -33,21 +38,23 @@ void iterate(StepContext &ctx, std::vector<float> &total, int min_iterations, fl
   Workspace &w = ctx.work;
   const auto n = static_cast<std::int64_t>(p.size());
   const float dt = ctx.dt;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) total[i] *= kWarmStart;
-  apply_stiffness(ctx, total, dt);
+  apply_stiffness(ctx, total, dt);  // warm start
   w.residual.resize(n);
   w.stiffness.resize(n);
   for (iterations = 0;; ++iterations) {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) w.residual[i] = residual(i);
-    error = mean_relative(p, w.residual);
+    // Convergence counts compression only, as in the papers: expansion at the free surface
+    // is not an error.
+    error = deterministic_sum(n, [&](std::size_t i) {
+              return static_cast<double>(std::max(w.residual[i], 0.0f) / p.rest_density[i]);
+            }) / static_cast<double>(std::max<std::int64_t>(n, 1));
     if ((iterations >= min_iterations && error <= tolerance) ||
         iterations >= ctx.model.max_iterations)
       break;
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      w.stiffness[i] = w.residual[i] * to_stiffness * w.factor[i];
+      w.stiffness[i] = std::max(kRelaxation * w.residual[i] * to_stiffness * w.factor[i], -total[i]);
       total[i] += w.stiffness[i];
     }
     apply_stiffness(ctx, w.stiffness, dt);
@@ -81,7 +88,7 @@ void Dfsph::correct_divergence(StepContext &ctx) {
   const float dt = ctx.dt;
   auto residual = [&](std::int64_t i) {
     if (ctx.work.neighbour_count[i] < kMinNeighboursForDivergence) return 0.0f;
-    return std::max(density_rate(ctx, i), 0.0f) * dt;  // density change over one step
+    return density_rate(ctx, i) * dt;  // density change over one step
   };
   iterate(ctx, ctx.particles.warm_divergence, 1, ctx.model.max_divergence_error, 1.0f / (dt * dt),
           residual, ctx.stats.divergence_iterations, ctx.stats.divergence_error);
@@ -91,7 +98,7 @@ void Dfsph::correct_density(StepContext &ctx) {
   FluidParticles &p = ctx.particles;
   const float dt = ctx.dt;
   auto residual = [&](std::int64_t i) {
-    return std::max(p.density[i] + dt * density_rate(ctx, i) - p.rest_density[i], 0.0f);
+    return p.density[i] + dt * density_rate(ctx, i) - p.rest_density[i];
   };
   iterate(ctx, p.warm_density, 2, ctx.model.max_density_error, 1.0f / (dt * dt), residual,
           ctx.stats.density_iterations, ctx.stats.density_error);

@@ -4,12 +4,13 @@
 //   factor    alpha_i = 1 / (|sum_j m_j grad W_ij + rho0_i sum_b V_b grad W_ib|^2
 //                           + sum_j |m_j grad W_ij|^2)                   (2017, eq. 8, without
 //             the rho_i that cancels because the stiffness is kept as p / rho^2)
-//   divergence solve: beta_i = max(Drho_i/Dt, 0) alpha_i / dt until the mean density rate
+//   divergence solve: beta_i += w Drho_i/Dt alpha_i / dt until the mean compression rate
 //             times dt is below max_divergence_error                        (2017, eq. 9, Alg. 2)
-//   density solve:    beta_i = max(rho*_i - rho0_i, 0) alpha_i / dt^2 with the predicted
-//             density rho*_i = rho_i + dt Drho_i/Dt, until the mean error is below
+//   density solve:    beta_i += w (rho*_i - rho0_i) alpha_i / dt^2 with the predicted density
+//             rho*_i = rho_i + dt Drho_i/Dt, until the mean compression is below
 //             max_density_error                                             (2017, eq. 11-12, Alg. 3)
-// Both solves start from half the previous step's stiffness (warm start, 2017 Sec. 4.5). As in the
+// with relaxation w = 0.5 and beta_i kept >= 0 (see dfsph.cpp). Both solves start from the
+// previous step's stiffness (warm start, 2017 Sec. 4.5). As in the
 // authors' SPlisHSPlasH, a particle with fewer than 20 neighbours (free surface) takes no part in
 // the divergence solve: its kernel sum is incomplete, and it would otherwise be pulled into the
 // fluid. The physical pressure is p = (beta_density + beta_divergence) rho^2.

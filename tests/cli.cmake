@@ -1,0 +1,94 @@
+# Tests of the `hydrolink` command line itself: exit codes and messages of the real binary.
+# Included at the end of tests/CMakeLists.txt. All tests here have the label `unit`.
+#
+# tests/check_exit.cmake runs one command and checks its exit code and output:
+#   cmake -P check_exit.cmake CODE stdout|stderr|both REGEX... -- COMMAND...
+
+set(_cli_check ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake)
+set(_cli_bin $<TARGET_FILE:hydrolink>)
+set(_cli_worlds ${CMAKE_CURRENT_SOURCE_DIR}/worlds)
+set(_cli_tmp ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+
+# Escapes the CMake regex special characters in `text`.
+function(_cli_regex_escape out text)
+  string(REGEX REPLACE "([][.*+?^$()|\\\\])" "\\\\\\1" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+# _cli_test(NAME CODE STREAM REGEX... -- COMMAND...)
+function(_cli_test name)
+  add_test(NAME ${name} COMMAND ${_cli_check} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 120)
+endfunction()
+
+# --- Bad worlds: every `file.sdf: <element>` line of tests/worlds/bad/README.md -------------
+set(_cli_bad ${_cli_worlds}/bad)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_cli_bad}/README.md)
+file(STRINGS ${_cli_bad}/README.md _cli_bad_lines REGEX "^[^ ]+\\.sdf: ")
+set(_cli_bad_listed "")
+foreach(line IN LISTS _cli_bad_lines)
+  if(NOT line MATCHES "^([A-Za-z0-9_.-]+\\.sdf): (<[^<> ]+>)(.*)$")
+    message(WARNING "tests/worlds/bad/README.md: cannot parse '${line}' (expected 'file.sdf: <element>')")
+    continue()
+  endif()
+  set(file ${CMAKE_MATCH_1})
+  set(element ${CMAKE_MATCH_2})
+  if(NOT "${CMAKE_MATCH_3}" STREQUAL "")
+    message(WARNING "tests/worlds/bad/README.md: '${line}': text after the element "
+                    "'${element}' ignored ('${CMAKE_MATCH_3}')")
+  endif()
+  if(NOT EXISTS ${_cli_bad}/${file})
+    message(WARNING "tests/worlds/bad/README.md lists ${file}, which does not exist")
+  endif()
+  list(APPEND _cli_bad_listed ${file})
+  _cli_regex_escape(regexes "${element}")
+  if(file STREQUAL "missing_mesh.sdf")
+    _cli_regex_escape(uri "model://x/missing.stl")
+    list(APPEND regexes "${uri}")
+  endif()
+  string(REGEX REPLACE "\\.sdf$" "" stem ${file})
+  _cli_test(cli.bad.${stem}.info 2 stderr ${regexes} -- ${_cli_bin} info ${_cli_bad}/${file})
+  _cli_test(cli.bad.${stem}.run 2 stderr ${regexes} --
+            ${_cli_bin} run ${_cli_bad}/${file} --out ${_cli_tmp}/bad_${stem} --quiet)
+endforeach()
+file(GLOB _cli_bad_files RELATIVE ${_cli_bad} ${_cli_bad}/*.sdf)
+foreach(file IN LISTS _cli_bad_files)
+  if(NOT file IN_LIST _cli_bad_listed)
+    message(WARNING "tests/worlds/bad/${file} is not listed in tests/worlds/bad/README.md: untested")
+  endif()
+endforeach()
+
+# --- Command line errors and help -------------------------------------------------------------
+_cli_test(cli.missing_world_file.info 2 stderr "/nonexistent/no_such_world\\.sdf" "no such file" --
+          ${_cli_bin} info /nonexistent/no_such_world.sdf)
+_cli_test(cli.missing_world_file.run 2 stderr "/nonexistent/no_such_world\\.sdf" "no such file" --
+          ${_cli_bin} run /nonexistent/no_such_world.sdf --out ${_cli_tmp}/missing --quiet)
+_cli_test(cli.run_without_world 2 stderr "world" -- ${_cli_bin} run)
+_cli_test(cli.run_unknown_option 2 stderr "--bogus" --
+          ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --out ${_cli_tmp}/bogus --quiet --bogus)
+_cli_test(cli.no_subcommand 2 stderr "ubcommand" -- ${_cli_bin})
+_cli_test(cli.help 0 stdout "Usage:" "run" "info" -- ${_cli_bin} --help)
+_cli_test(cli.run_help 0 stdout "Usage:.* run" "--until" "--out" "--threads" "--quiet" --
+          ${_cli_bin} run --help)
+_cli_test(cli.info_help 0 stdout "Usage:.* info" "world" -- ${_cli_bin} info --help)
+
+# --- Good worlds ------------------------------------------------------------------------------
+_cli_test(cli.info_dam_break 0 stdout "fluid particles" --
+          ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/dam_break.sdf)
+_cli_test(cli.info_tiny_tank 0 stdout "fluid particles +2000 " --
+          ${_cli_bin} info ${_cli_worlds}/tiny_tank.sdf)
+
+# A diverging run exits with 3 and says when and where.
+_cli_test(cli.diverge 3 stderr "diverged at t = [0-9]" "particle [0-9]+" --
+          ${_cli_bin} run ${_cli_worlds}/diverge.sdf --out ${_cli_tmp}/diverge --quiet)
+set_tests_properties(cli.diverge PROPERTIES TIMEOUT 60)
+
+# Same world, same output, whatever the number of threads.
+add_test(NAME cli.determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf 0.05)
+set_tests_properties(cli.determinism PROPERTIES LABELS unit TIMEOUT 600)
+
+# Both run the simulation with several threads. With OpenMP's default (spinning) wait policy,
+# threads that wait at a barrier spin; when ctest -j runs other tests on the same cores, a run
+# can then take 20 times longer. Passive waiting changes no result, only the time.
+set_tests_properties(cli.diverge cli.determinism PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
