@@ -29,7 +29,7 @@ constexpr float kH = 0.04f;  // support of 10 mm particles
 struct Scene {
   explicit Scene(float h) : fluid_grid(h), boundary_grid(h) {}
   std::vector<Vec3f> x, xb;
-  std::vector<float> volume_b;
+  std::vector<float> volume_b, mass;  // mass follows from id, so it survives moves
   std::vector<std::uint32_t> id;  // original index of each fluid point, kept through moves
   CellGrid fluid_grid, boundary_grid;
 };
@@ -46,6 +46,8 @@ void sort_and_index(Scene &s) {
   const std::vector<std::uint32_t> order = s.fluid_grid.sort_order(s.x);
   permute(s.x, order);
   permute(s.id, order);
+  s.mass.resize(s.x.size());
+  for (std::size_t i = 0; i < s.x.size(); ++i) s.mass[i] = 1.0f + 0.1f * static_cast<float>(s.id[i] % 7);
   s.fluid_grid.index(s.x);
   const std::vector<std::uint32_t> border = s.boundary_grid.sort_order(s.xb);
   permute(s.xb, border);
@@ -140,10 +142,10 @@ Measured expect_brute_force(const Kernel &kernel, const Scene &s, const Neighbor
       const float d2 = (xi - s.x[j]).squaredNorm();
       const bool paired = d2 < h2;
       check_geometry(xi, s.x[j], paired, i);
-      if (paired) expected.emplace_back(j, kernel.gradient_factor(std::sqrt(d2)));
+      if (paired) expected.emplace_back(j, s.mass[j] * kernel.gradient_factor(std::sqrt(d2)));
     }
     got.clear();
-    for (const FluidPair &p : nb.fluid.of(i)) got.emplace_back(p.j, p.grad_factor);
+    for (const FluidPair &p : nb.fluid.of(i)) got.emplace_back(p.j, p.mass_grad_factor);
     std::sort(got.begin(), got.end());
     m.fluid_pairs += got.size();
     if (got.size() != expected.size()) {
@@ -197,7 +199,7 @@ void expect_identical(const Neighbors &a, const Neighbors &b, const std::string 
     ASSERT_EQ(fa.size(), fb.size()) << what << ", particle " << i;
     for (std::size_t k = 0; k < fa.size(); ++k) {
       ASSERT_EQ(fa[k].j, fb[k].j) << what << ", particle " << i;
-      ASSERT_EQ(std::memcmp(&fa[k].grad_factor, &fb[k].grad_factor, sizeof(float)), 0) << what;
+      ASSERT_EQ(std::memcmp(&fa[k].mass_grad_factor, &fb[k].mass_grad_factor, sizeof(float)), 0) << what;
     }
     const auto ba = a.boundary.of(i), bb = b.boundary.of(i);
     ASSERT_EQ(ba.size(), bb.size()) << what << ", particle " << i;
@@ -266,11 +268,11 @@ template <class Kernel>
 Measured check_all(const Kernel &kernel, const Scene &s, const std::string &what) {
   const int default_threads = omp_get_max_threads();
   Neighbors nb, one, three;
-  find_neighbors(kernel, s.x, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, nb);
+  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, nb);
   omp_set_num_threads(1);
-  find_neighbors(kernel, s.x, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, one);
+  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, one);
   omp_set_num_threads(3);
-  find_neighbors(kernel, s.x, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, three);
+  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, three);
   omp_set_num_threads(default_threads);
   expect_identical(nb, one, what + " (1 thread vs default)");
   expect_identical(nb, three, what + " (3 threads vs default)");
@@ -382,7 +384,7 @@ TEST(Neighbors, NegativeCoordinatesAndCellBoundaries) {
   // Interior points have 6 + 12 + 8 = 26 neighbours at h/2, h/sqrt(2), sqrt(3) h/2, and one
   // more within h of the origin, where the extra -0 point sits.
   Neighbors nb;
-  find_neighbors(CubicKernel(h), s.x, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, nb);
+  find_neighbors(CubicKernel(h), s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, nb);
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     if ((s.x[i].array().abs() < 0.9f).all()) {
       EXPECT_EQ(nb.fluid.of(i).size(), s.x[i].norm() < h ? 27u : 26u) << s.x[i].transpose();
@@ -432,7 +434,7 @@ TEST(Neighbors, AfterPointsMove) {
       s.id.resize(2000);
     }
     sort_and_index(s);
-    find_neighbors(kernel, s.x, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, reused);
+    find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, reused);
     const std::string what = "after move " + std::to_string(round + 1);
     expect_brute_force(kernel, s, reused, what + " (reused lists)");
     check_all(kernel, s, what);
@@ -449,20 +451,20 @@ TEST(Neighbors, EmptyAndSingle) {
   const CubicKernel kernel(kH);
   Scene empty = make_scene(kH, {});
   Neighbors nb;
-  find_neighbors(kernel, empty.x, empty.fluid_grid, empty.xb, empty.volume_b, empty.boundary_grid,
+  find_neighbors(kernel, empty.x, empty.mass, empty.fluid_grid, empty.xb, empty.volume_b, empty.boundary_grid,
                  nb);
   EXPECT_EQ(nb.fluid.particle_count(), 0u);
   EXPECT_EQ(nb.fluid.pair_count(), 0u);
   // A lone particle is not its own neighbour, even with a boundary particle at the same place.
   Scene one = make_scene(kH, {Vec3f(0.1f, 0.1f, 0.1f)}, {Vec3f(0.1f, 0.1f, 0.1f)}, {1e-6f});
-  find_neighbors(kernel, one.x, one.fluid_grid, one.xb, one.volume_b, one.boundary_grid, nb);
+  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, one.xb, one.volume_b, one.boundary_grid, nb);
   ASSERT_EQ(nb.fluid.particle_count(), 1u);
   EXPECT_EQ(nb.fluid.of(0).size(), 0u);
   ASSERT_EQ(nb.boundary.of(0).size(), 1u);
   EXPECT_EQ(nb.boundary.of(0)[0].volume_grad_factor, 0.0f);  // gradient at r = 0 vanishes
   // A grid that was never indexed (no boundary yet) finds nothing.
   CellGrid never(kH);
-  find_neighbors(kernel, one.x, one.fluid_grid, {}, {}, never, nb);
+  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, {}, {}, never, nb);
   EXPECT_EQ(nb.boundary.of(0).size(), 0u);
 }
 

@@ -59,7 +59,8 @@ int gather_ranges(const CellGrid &grid, CellCoord c, IndexRange *out) {
 }  // namespace
 
 template <class Kernel>
-void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, const CellGrid &fluid_grid,
+void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
+                    const CellGrid &fluid_grid,
                     std::span<const Vec3f> xb, std::span<const float> volume_b,
                     const CellGrid &boundary_grid, Neighbors &out) {
   const float h2 = kernel.support() * kernel.support();
@@ -81,23 +82,32 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, const CellGr
       const IndexRange own = fluid_grid.cell_range(k);
       for (std::uint32_t i = own.begin; i < own.end; ++i) {
         const Vec3f xi = x[i];
+        // First the pairs, with the squared distance in the factor's slot; then the factors in
+        // a flat loop the compiler vectorises.
         const auto first_fluid = static_cast<std::uint32_t>(fluid_pairs.size());
         for (int r = 0; r < nf; ++r)
           for (std::uint32_t j = fluid_ranges[r].begin; j < fluid_ranges[r].end; ++j) {
             const float d2 = (xi - x[j]).squaredNorm();
-            if (d2 < h2 && j != i) fluid_pairs.push_back({j, kernel.gradient_factor(std::sqrt(d2))});
+            if (d2 < h2 && j != i) fluid_pairs.push_back({j, d2});
           }
-        out.fluid.record(i, t, first_fluid,
-                         static_cast<std::uint32_t>(fluid_pairs.size()) - first_fluid);
+        const auto fluid_count = static_cast<std::uint32_t>(fluid_pairs.size()) - first_fluid;
+        for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + fluid_count; q != e; ++q)
+          q->mass_grad_factor = mass[q->j] * kernel.gradient_factor(std::sqrt(q->mass_grad_factor));
+        out.fluid.record(i, t, first_fluid, fluid_count);
+
         const auto first_boundary = static_cast<std::uint32_t>(boundary_pairs.size());
         for (int r = 0; r < nb; ++r)
           for (std::uint32_t b = boundary_ranges[r].begin; b < boundary_ranges[r].end; ++b) {
             const float d2 = (xi - xb[b]).squaredNorm();
-            if (d2 < h2)
-              boundary_pairs.push_back({b, volume_b[b] * kernel.gradient_factor(std::sqrt(d2))});
+            if (d2 < h2) boundary_pairs.push_back({b, d2});
           }
-        out.boundary.record(i, t, first_boundary,
-                            static_cast<std::uint32_t>(boundary_pairs.size()) - first_boundary);
+        const auto boundary_count =
+            static_cast<std::uint32_t>(boundary_pairs.size()) - first_boundary;
+        for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + boundary_count;
+             q != e; ++q)
+          q->volume_grad_factor =
+              volume_b[q->b] * kernel.gradient_factor(std::sqrt(q->volume_grad_factor));
+        out.boundary.record(i, t, first_boundary, boundary_count);
       }
     }
   }
@@ -105,10 +115,12 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, const CellGr
   out.boundary.finish();
 }
 
-template void find_neighbors(const CubicKernel &, std::span<const Vec3f>, const CellGrid &,
+template void find_neighbors(const CubicKernel &, std::span<const Vec3f>, std::span<const float>,
+                             const CellGrid &,
                              std::span<const Vec3f>, std::span<const float>, const CellGrid &,
                              Neighbors &);
-template void find_neighbors(const WendlandKernel &, std::span<const Vec3f>, const CellGrid &,
+template void find_neighbors(const WendlandKernel &, std::span<const Vec3f>, std::span<const float>,
+                             const CellGrid &,
                              std::span<const Vec3f>, std::span<const float>, const CellGrid &,
                              Neighbors &);
 

@@ -13,10 +13,11 @@
 
 namespace hydrolink::sph {
 
-// grad W(x_i - x_j) = grad_factor * (x_i - x_j): four bytes instead of twelve per pair.
+// m_j grad W(x_i - x_j) = mass_grad_factor * (x_i - x_j): four bytes instead of twelve per pair,
+// and the neighbour's mass, which every use multiplies in, folded in too.
 struct FluidPair {
   std::uint32_t j;
-  float grad_factor;
+  float mass_grad_factor;
 };
 // For boundary pairs the boundary particle's volume is folded in: V_b grad W = factor * (x_i - x_b).
 struct BoundaryPair {
@@ -50,7 +51,8 @@ struct Neighbors {
 };
 
 template <class Kernel>
-void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, const CellGrid &fluid_grid,
+void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
+                    const CellGrid &fluid_grid,
                     std::span<const Vec3f> xb, std::span<const float> volume_b,
                     const CellGrid &boundary_grid, Neighbors &out);
 

@@ -40,7 +40,7 @@ void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {
   grid_.index(particles_.x);
   std::visit(
       [&](const auto &kernel) {
-        find_neighbors(kernel, particles_.x, grid_, boundary.x, boundary.volume, *boundary.grid,
+        find_neighbors(kernel, particles_.x, particles_.mass, grid_, boundary.x, boundary.volume, *boundary.grid,
                        neighbors_);
       },
       model_.kernel);

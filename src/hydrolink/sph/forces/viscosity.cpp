@@ -19,8 +19,7 @@ void add_viscosity(StepContext &ctx) {
       const Vec3f r = xi - p.x[q.j];
       const float nu = 0.5f * (p.viscosity[i] + p.viscosity[q.j]);
       const float rho = 0.5f * (p.density[i] + p.density[q.j]);
-      a += (nu * p.mass[q.j] / rho * (vi - p.v[q.j]).dot(r) / (r.squaredNorm() + eps) *
-            q.grad_factor) * r;
+      a += (nu / rho * (vi - p.v[q.j]).dot(r) / (r.squaredNorm() + eps) * q.mass_grad_factor) * r;
     }
     const float wall = p.viscosity[i] * p.rest_density[i] / p.density[i];
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {

@@ -27,7 +27,7 @@ inline float density_rate(const StepContext &ctx, std::int64_t i) {
   const Vec3f xi = p.x[i], vi = p.v[i];
   float rate = p.rest_density[i] * vi.dot(ctx.work.boundary_gradient[i]);
   for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-    rate += p.mass[q.j] * q.grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
+    rate += q.mass_grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
   return rate;
 }
 
@@ -73,7 +73,7 @@ void Dfsph::compute_factor(StepContext &ctx) {
     Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
     float sum_squares = 0.0f;
     for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
-      const Vec3f g = (p.mass[q.j] * q.grad_factor) * (xi - p.x[q.j]);
+      const Vec3f g = q.mass_grad_factor * (xi - p.x[q.j]);
       sum += g;
       sum_squares += g.squaredNorm();
     }

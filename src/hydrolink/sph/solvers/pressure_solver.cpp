@@ -23,7 +23,7 @@ void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt)
     const float bi = beta[i];
     Vec3f s = (p.rest_density[i] * bi) * ctx.work.boundary_gradient[i];
     for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-      s += (p.mass[q.j] * (bi + beta[q.j]) * q.grad_factor) * (xi - p.x[q.j]);
+      s += ((bi + beta[q.j]) * q.mass_grad_factor) * (xi - p.x[q.j]);
     p.v[i] -= dt * s;
   }
 }
