@@ -11,31 +11,25 @@ void compute_density(StepContext &ctx) {
   const auto n = static_cast<std::int64_t>(p.size());
   w.boundary_gradient.resize(n);
   w.neighbour_count.resize(n);
-  std::visit(
-      [&](const auto &kernel) {
-        const float w0 = kernel.value(0.0f);
+  const float w0 = std::visit([](const auto &k) { return k.value(0.0f); }, ctx.model.kernel);
 #pragma omp parallel for schedule(static)
-        for (std::int64_t i = 0; i < n; ++i) {
-          const Vec3f xi = p.x[i];
-          float rho = p.mass[i] * w0;
-          const auto fluid = ctx.neighbors.fluid.of(i);
-          for (const FluidPair &q : fluid) rho += p.mass[q.j] * kernel.value((xi - p.x[q.j]).norm());
-          float boundary_volume = 0.0f;
-          Vec3f boundary_gradient = Vec3f::Zero();
-          const auto boundary = ctx.neighbors.boundary.of(i);
-          for (const BoundaryPair &q : boundary) {
-            const Vec3f r = xi - ctx.boundary.x[q.b];
-            boundary_volume += ctx.boundary.volume[q.b] * kernel.value(r.norm());
-            boundary_gradient += q.volume_grad_factor * r;
-          }
-          p.density[i] = rho + p.rest_density[i] * boundary_volume;
-          w.boundary_gradient[i] = boundary_gradient;
-          w.neighbour_count[i] = static_cast<std::uint16_t>(
-              std::min<std::size_t>(fluid.size() + boundary.size(),
-                                    std::numeric_limits<std::uint16_t>::max()));
-        }
-      },
-      ctx.model.kernel);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i];
+    float rho = p.mass[i] * w0;
+    const auto fluid = ctx.neighbors.fluid.of(i);
+    for (const FluidPair &q : fluid) rho += q.mass_kernel;
+    float boundary_volume = 0.0f;
+    Vec3f boundary_gradient = Vec3f::Zero();
+    const auto boundary = ctx.neighbors.boundary.of(i);
+    for (const BoundaryPair &q : boundary) {
+      boundary_volume += q.volume_kernel;
+      boundary_gradient += q.volume_grad_factor * (xi - ctx.boundary.x[q.b]);
+    }
+    p.density[i] = rho + p.rest_density[i] * boundary_volume;
+    w.boundary_gradient[i] = boundary_gradient;
+    w.neighbour_count[i] = static_cast<std::uint16_t>(std::min<std::size_t>(
+        fluid.size() + boundary.size(), std::numeric_limits<std::uint16_t>::max()));
+  }
 }
 
 }  // namespace hydrolink::sph

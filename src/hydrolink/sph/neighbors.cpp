@@ -88,25 +88,30 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
         for (int r = 0; r < nf; ++r)
           for (std::uint32_t j = fluid_ranges[r].begin; j < fluid_ranges[r].end; ++j) {
             const float d2 = (xi - x[j]).squaredNorm();
-            if (d2 < h2 && j != i) fluid_pairs.push_back({j, d2});
+            if (d2 < h2 && j != i) fluid_pairs.push_back({j, d2, 0.0f});
           }
         const auto fluid_count = static_cast<std::uint32_t>(fluid_pairs.size()) - first_fluid;
-        for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + fluid_count; q != e; ++q)
-          q->mass_grad_factor = mass[q->j] * kernel.gradient_factor(std::sqrt(q->mass_grad_factor));
+        for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + fluid_count; q != e; ++q) {
+          const float r = std::sqrt(q->mass_grad_factor);
+          q->mass_grad_factor = mass[q->j] * kernel.gradient_factor(r);
+          q->mass_kernel = mass[q->j] * kernel.value(r);
+        }
         out.fluid.record(i, t, first_fluid, fluid_count);
 
         const auto first_boundary = static_cast<std::uint32_t>(boundary_pairs.size());
         for (int r = 0; r < nb; ++r)
           for (std::uint32_t b = boundary_ranges[r].begin; b < boundary_ranges[r].end; ++b) {
             const float d2 = (xi - xb[b]).squaredNorm();
-            if (d2 < h2) boundary_pairs.push_back({b, d2});
+            if (d2 < h2) boundary_pairs.push_back({b, d2, 0.0f});
           }
         const auto boundary_count =
             static_cast<std::uint32_t>(boundary_pairs.size()) - first_boundary;
         for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + boundary_count;
-             q != e; ++q)
-          q->volume_grad_factor =
-              volume_b[q->b] * kernel.gradient_factor(std::sqrt(q->volume_grad_factor));
+             q != e; ++q) {
+          const float r = std::sqrt(q->volume_grad_factor);
+          q->volume_grad_factor = volume_b[q->b] * kernel.gradient_factor(r);
+          q->volume_kernel = volume_b[q->b] * kernel.value(r);
+        }
         out.boundary.record(i, t, first_boundary, boundary_count);
       }
     }

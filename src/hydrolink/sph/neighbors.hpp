@@ -13,16 +13,18 @@
 
 namespace hydrolink::sph {
 
-// m_j grad W(x_i - x_j) = mass_grad_factor * (x_i - x_j): four bytes instead of twelve per pair,
-// and the neighbour's mass, which every use multiplies in, folded in too.
+// m_j grad W(x_i - x_j) = mass_grad_factor * (x_i - x_j), four bytes instead of twelve, and
+// m_j W(x_i - x_j): every use multiplies the neighbour's mass in, so it is folded in here.
 struct FluidPair {
   std::uint32_t j;
   float mass_grad_factor;
+  float mass_kernel;
 };
-// For boundary pairs the boundary particle's volume is folded in: V_b grad W = factor * (x_i - x_b).
+// For boundary pairs the boundary particle's volume is folded in the same way.
 struct BoundaryPair {
   std::uint32_t b;
   float volume_grad_factor;
+  float volume_kernel;
 };
 
 template <class Pair>

@@ -1,0 +1,56 @@
+// Throughput of a whole simulation: runs a world in memory (no output) and prints fluid
+// particle-steps per second, simulated seconds per wall second, solver iterations, density
+// error and peak memory per particle.
+//   bench_dam_break WORLD [SECONDS]      (default: the world's <end_time>)
+#include "hydrolink/driver/build.hpp"
+#include "hydrolink/driver/run.hpp"
+#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/scene/load_world.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <cstdlib>
+#include <exception>
+
+int main(int argc, char **argv) {
+  using namespace hydrolink;
+  if (argc < 2) {
+    fmt::print(stderr, "usage: bench_dam_break WORLD [SECONDS]\n");
+    return 2;
+  }
+  try {
+    const scene::WorldConfig config = scene::load_world(argv[1]);
+    auto world = driver::build_world(config);
+    driver::RunOptions options;
+    options.end_time = argc > 2 ? std::atof(argv[2]) : config.end_time;
+    options.write_frames = false;
+    const driver::RunTotals t = driver::run(*world, options);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double n = static_cast<double>(world->fluid.particles().size());
+    const double steps = static_cast<double>(t.steps);
+    fmt::print("world                      {}\n", config.name);
+    fmt::print("threads                    {}\n", omp_get_max_threads());
+    fmt::print("fluid particles            {}\n", world->fluid.particles().size());
+    fmt::print("boundary particles         {}\n", world->boundary.size());
+    fmt::print("steps                      {} for {:.3f} s simulated\n", t.steps, t.sim_time);
+    fmt::print("wall time                  {:.2f} s ({:.1f} ms per step)\n", t.wall_time,
+               1e3 * t.wall_time / steps);
+    fmt::print("particle-steps per second  {:.3f} M\n", n * steps / t.wall_time / 1e6);
+    fmt::print("simulated s per wall s     {:.4f}\n", t.sim_time / t.wall_time);
+    fmt::print("density iterations         {:.2f} per step\n", t.density_iterations / steps);
+    fmt::print("divergence iterations      {:.2f} per step\n", t.divergence_iterations / steps);
+    fmt::print("mean density error         {:.4f} %\n", 100.0 * t.density_error_sum / steps);
+    fmt::print("peak memory                {:.0f} MiB, {:.0f} bytes per fluid particle\n",
+               usage.ru_maxrss / 1024.0, usage.ru_maxrss * 1024.0 / n);
+    return 0;
+  } catch (const scene::InputError &e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception &e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 3;
+  }
+}
