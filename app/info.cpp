@@ -13,7 +13,9 @@ std::string describe(const scene::Shape &shape) {
     std::string operator()(const scene::Box &b) const {
       return fmt::format("box {} x {} x {} m", b.size.x(), b.size.y(), b.size.z());
     }
-    std::string operator()(const scene::Sphere &s) const { return fmt::format("sphere r {} m", s.radius); }
+    std::string operator()(const scene::Sphere &s) const {
+      return fmt::format("sphere r {} m", s.radius);
+    }
     std::string operator()(const scene::Cylinder &c) const {
       return fmt::format("cylinder r {} m, length {} m", c.radius, c.length);
     }
@@ -38,15 +40,20 @@ void print_info(std::ostream &out, const driver::World &world) {
   const scene::SolverConfig &s = c.solver;
   const sph::FluidModel &m = world.fluid.model();
   fmt::print(out, "world '{}' ({})\n", c.name, c.file);
-  fmt::print(out, "gravity                 {} {} {} m/s^2\n", c.gravity.x(), c.gravity.y(), c.gravity.z());
-  fmt::print(out, "fluid particles         {} ({} lattice points inside static collisions removed)\n",
+  fmt::print(out, "gravity                 {} {} {} m/s^2\n", c.gravity.x(), c.gravity.y(),
+             c.gravity.z());
+  fmt::print(out,
+             "fluid particles         {} ({} lattice points inside static collisions removed)\n",
              world.fluid.particles().size(), world.removed_particles);
   fmt::print(out, "boundary particles      {} (spacing {:.4g} m, {:.4g} m below the surfaces)\n",
              world.boundary.size(), world.boundary.spacing(), world.boundary.offset());
   fmt::print(out, "parameters\n");
-  fmt::print(out, "  particle_radius       {} m (kernel support {} m)\n", s.particle_radius, m.support());
-  fmt::print(out, "  solver                {}\n", s.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph");
-  fmt::print(out, "  kernel                {}\n", s.kernel == scene::KernelKind::cubic ? "cubic" : "wendland");
+  fmt::print(out, "  particle_radius       {} m (kernel support {} m)\n", s.particle_radius,
+             m.support());
+  fmt::print(out, "  solver                {}\n",
+             s.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph");
+  fmt::print(out, "  kernel                {}\n",
+             s.kernel == scene::KernelKind::cubic ? "cubic" : "wendland");
   fmt::print(out, "  cfl                   {}\n", s.cfl);
   fmt::print(out, "  max_time_step         {} s\n", s.max_time_step);
   fmt::print(out, "  min_time_step         {} s\n", s.min_time_step);
@@ -66,8 +73,9 @@ void print_info(std::ostream &out, const driver::World &world) {
   for (std::size_t k = 0; k < c.static_collisions.size(); ++k) {
     const scene::Collision &col = c.static_collisions[k];
     const auto t = col.pose.translation();
-    fmt::print(out, "  {}::{}::{}: {} at ({}, {}, {}), {} boundary particles\n", col.model, col.link,
-               col.name, describe(col.shape), t.x(), t.y(), t.z(), world.boundary.count_of(k));
+    fmt::print(out, "  {}::{}::{}: {} at ({}, {}, {}), {} boundary particles\n", col.model,
+               col.link, col.name, describe(col.shape), t.x(), t.y(), t.z(),
+               world.boundary.count_of(k));
   }
   for (const std::string &w : c.warnings) fmt::print(out, "warning: {}\n", w);
 }

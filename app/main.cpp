@@ -8,9 +8,9 @@
 #include "hydrolink/sph/time_step.hpp"
 #include "info.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
+#include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <optional>
@@ -55,7 +55,9 @@ int main(int argc, char **argv) {
   RunArgs run;
   CLI::App *run_cmd = app.add_subcommand("run", "Simulate a world and write its output");
   run_cmd->add_option("world", run.world, "SDF world file")->required();
-  run_cmd->add_option("--until", run.until, "End time in simulated seconds (default: the world's <end_time>)")
+  run_cmd
+      ->add_option("--until", run.until,
+                   "End time in simulated seconds (default: the world's <end_time>)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str();
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
@@ -63,7 +65,8 @@ int main(int argc, char **argv) {
   run_cmd->add_flag("--quiet", run.quiet, "No progress line, no closing summary line");
 
   std::string info_world;
-  CLI::App *info_cmd = app.add_subcommand("info", "Describe a world: particles, parameters, boundaries");
+  CLI::App *info_cmd =
+      app.add_subcommand("info", "Describe a world: particles, parameters, boundaries");
   info_cmd->add_option("world", info_world, "SDF world file")->required();
 
   try {

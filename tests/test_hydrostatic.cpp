@@ -77,9 +77,10 @@ Measured settle(scene::SolverKind solver, double end_time) {
                 kProbeDepths[k], out.pressure.back(), out.expected.back(),
                 out.pressure.back() / out.expected.back(), count[k]);
   }
-  std::printf("  mean density error %.4f %%, particles through a wall %d, closest centre %.5f m "
-              "from a wall (particle radius %.4f m)\n",
-              100.0 * out.mean_density_error, out.particles_outside, out.deepest, r);
+  std::printf(
+      "  mean density error %.4f %%, particles through a wall %d, closest centre %.5f m "
+      "from a wall (particle radius %.4f m)\n",
+      100.0 * out.mean_density_error, out.particles_outside, out.deepest, r);
   return out;
 }
 

@@ -30,7 +30,7 @@ struct Scene {
   explicit Scene(float h) : fluid_grid(h), boundary_grid(h) {}
   std::vector<Vec3f> x, xb;
   std::vector<float> volume_b, mass;  // mass follows from id, so it survives moves
-  std::vector<std::uint32_t> id;  // original index of each fluid point, kept through moves
+  std::vector<std::uint32_t> id;      // original index of each fluid point, kept through moves
   CellGrid fluid_grid, boundary_grid;
 };
 
@@ -47,7 +47,8 @@ void sort_and_index(Scene &s) {
   permute(s.x, order);
   permute(s.id, order);
   s.mass.resize(s.x.size());
-  for (std::size_t i = 0; i < s.x.size(); ++i) s.mass[i] = 1.0f + 0.1f * static_cast<float>(s.id[i] % 7);
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    s.mass[i] = 1.0f + 0.1f * static_cast<float>(s.id[i] % 7);
   s.fluid_grid.index(s.x);
   const std::vector<std::uint32_t> border = s.boundary_grid.sort_order(s.xb);
   permute(s.xb, border);
@@ -199,7 +200,8 @@ void expect_identical(const Neighbors &a, const Neighbors &b, const std::string 
     ASSERT_EQ(fa.size(), fb.size()) << what << ", particle " << i;
     for (std::size_t k = 0; k < fa.size(); ++k) {
       ASSERT_EQ(fa[k].j, fb[k].j) << what << ", particle " << i;
-      ASSERT_EQ(std::memcmp(&fa[k].mass_grad_factor, &fb[k].mass_grad_factor, sizeof(float)), 0) << what;
+      ASSERT_EQ(std::memcmp(&fa[k].mass_grad_factor, &fb[k].mass_grad_factor, sizeof(float)), 0)
+          << what;
     }
     const auto ba = a.boundary.of(i), bb = b.boundary.of(i);
     ASSERT_EQ(ba.size(), bb.size()) << what << ", particle " << i;
@@ -451,13 +453,14 @@ TEST(Neighbors, EmptyAndSingle) {
   const CubicKernel kernel(kH);
   Scene empty = make_scene(kH, {});
   Neighbors nb;
-  find_neighbors(kernel, empty.x, empty.mass, empty.fluid_grid, empty.xb, empty.volume_b, empty.boundary_grid,
-                 nb);
+  find_neighbors(kernel, empty.x, empty.mass, empty.fluid_grid, empty.xb, empty.volume_b,
+                 empty.boundary_grid, nb);
   EXPECT_EQ(nb.fluid.particle_count(), 0u);
   EXPECT_EQ(nb.fluid.pair_count(), 0u);
   // A lone particle is not its own neighbour, even with a boundary particle at the same place.
   Scene one = make_scene(kH, {Vec3f(0.1f, 0.1f, 0.1f)}, {Vec3f(0.1f, 0.1f, 0.1f)}, {1e-6f});
-  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, one.xb, one.volume_b, one.boundary_grid, nb);
+  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, one.xb, one.volume_b, one.boundary_grid,
+                 nb);
   ASSERT_EQ(nb.fluid.particle_count(), 1u);
   EXPECT_EQ(nb.fluid.of(0).size(), 0u);
   ASSERT_EQ(nb.boundary.of(0).size(), 1u);

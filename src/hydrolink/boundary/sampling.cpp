@@ -57,7 +57,8 @@ std::vector<Vec3> sample(const scene::Box &box, double spacing) {
       for (int k = 0; k <= nz; ++k) {
         const bool on_surface = i == 0 || i == nx || j == 0 || j == ny || k == 0 || k == nz;
         if (!on_surface) continue;
-        out.emplace_back(box.size.x() * (double(i) / nx - 0.5), box.size.y() * (double(j) / ny - 0.5),
+        out.emplace_back(box.size.x() * (double(i) / nx - 0.5),
+                         box.size.y() * (double(j) / ny - 0.5),
                          box.size.z() * (double(k) / nz - 0.5));
       }
   return out;

@@ -47,15 +47,19 @@ std::vector<float> boundary_volumes(std::span<const Vec3f> x, const sph::CellGri
 StaticBoundary::StaticBoundary(const std::vector<scene::Collision> &collisions,
                                double particle_diameter, double spacing,
                                const sph::AnyKernel &kernel)
-    : spacing_(spacing), offset_(wall_offset(kernel, particle_diameter, spacing)), kernel_(kernel),
-      grid_(support_of(kernel)), count_(collisions.size(), 0) {
+    : spacing_(spacing),
+      offset_(wall_offset(kernel, particle_diameter, spacing)),
+      kernel_(kernel),
+      grid_(support_of(kernel)),
+      count_(collisions.size(), 0) {
   for (std::size_t k = 0; k < collisions.size(); ++k) {
     const scene::Collision &c = collisions[k];
     if (const auto *plane = std::get_if<scene::Plane>(&c.shape)) {
       const Vec3 n = c.pose.linear() * plane->normal.normalized();
       const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
       const Vec3 origin = c.pose.translation() - offset_ * n;
-      planes_.push_back({k, origin.cast<float>(), n.cast<float>(), u.cast<float>(), v.cast<float>(), {}});
+      planes_.push_back(
+          {k, origin.cast<float>(), n.cast<float>(), u.cast<float>(), v.cast<float>(), {}});
       continue;
     }
     for (const Vec3 &p : sample_surface(erode(c.shape, offset_), spacing)) {

@@ -12,8 +12,10 @@ namespace {
 
 sph::AnyKernel make_kernel(scene::KernelKind kind, float support) {
   switch (kind) {
-    case scene::KernelKind::wendland: return sph::WendlandKernel(support);
-    case scene::KernelKind::cubic: break;
+    case scene::KernelKind::wendland:
+      return sph::WendlandKernel(support);
+    case scene::KernelKind::cubic:
+      break;
   }
   return sph::CubicKernel(support);
 }
@@ -35,7 +37,8 @@ sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::Any
       for (int i = 0; i < n.x(); ++i)
         for (int j = 0; j < n.y(); ++j)
           for (int k = 0; k < n.z(); ++k) {
-            const Eigen::Vector3d x = b.min + Eigen::Vector3d(radius + i * d, radius + j * d, radius + k * d);
+            const Eigen::Vector3d x =
+                b.min + Eigen::Vector3d(radius + i * d, radius + j * d, radius + k * d);
             p.add(x.cast<float>(), mass, static_cast<float>(fluid.density),
                   static_cast<float>(fluid.viscosity), static_cast<std::uint8_t>(phase));
           }
@@ -81,7 +84,7 @@ sph::FluidModel make_fluid_model(const scene::WorldConfig &config) {
   m.particle_radius = static_cast<float>(s.particle_radius);
   m.kernel = make_kernel(s.kernel, m.support());
   m.solver = s.solver == scene::SolverKind::wcsph ? sph::PressureSolverKind::wcsph
-                                                   : sph::PressureSolverKind::dfsph;
+                                                  : sph::PressureSolverKind::dfsph;
   m.cfl = static_cast<float>(s.cfl);
   m.min_time_step = static_cast<float>(s.min_time_step);
   m.max_time_step = static_cast<float>(s.max_time_step);
@@ -101,16 +104,17 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidParticles particles = fill_blocks(config, model.kernel, r);
   const std::size_t removed = remove_overlaps(particles, config.static_collisions, r);
   if (particles.size() == 0)
-    throw scene::InputError(fmt::format(
-        "{}: <fluid>: the blocks hold no particle (each block must be at least 2 * "
-        "particle_radius = {} m on every axis and not inside a static collision)",
-        config.file, 2.0 * r));
+    throw scene::InputError(
+        fmt::format("{}: <fluid>: the blocks hold no particle (each block must be at least 2 * "
+                    "particle_radius = {} m on every axis and not inside a static collision)",
+                    config.file, 2.0 * r));
   if (model.solver == sph::PressureSolverKind::wcsph) {
     if (model.speed_of_sound == 0.0f)
       model.speed_of_sound = automatic_speed_of_sound(particles, config.gravity, r);
     if (model.speed_of_sound == 0.0f)
-      throw scene::InputError(fmt::format(
-          "{}: <speed_of_sound>: WCSPH needs a speed of sound when there is no gravity", config.file));
+      throw scene::InputError(
+          fmt::format("{}: <speed_of_sound>: WCSPH needs a speed of sound when there is no gravity",
+                      config.file));
     const float dt = model.cfl * model.diameter() / model.speed_of_sound;
     if (dt < model.min_time_step)
       throw scene::InputError(fmt::format(
@@ -121,8 +125,8 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   boundary::StaticBoundary walls(config.static_collisions, 2.0 * r, kBoundarySpacing * 2.0 * r,
                                  model.kernel);
   walls.extend_planes(particles.x);
-  auto world = std::unique_ptr<World>(
-      new World{config, std::move(walls), sph::Simulation(std::move(model), std::move(particles)), removed});
+  auto world = std::unique_ptr<World>(new World{
+      config, std::move(walls), sph::Simulation(std::move(model), std::move(particles)), removed});
   return world;
 }
 

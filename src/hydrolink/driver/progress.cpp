@@ -20,7 +20,8 @@ void Progress::update(double sim_time, double wall_seconds) {
   drawn_ = true;
   const double rtf = wall_seconds > 0.0 ? sim_time / wall_seconds : 0.0;
   const double eta = rtf > 0.0 ? (end_time_ - sim_time) / rtf : 0.0;
-  fmt::print(stderr, "\r  t = {:.3f} / {:.3f} s   real-time factor {:.3g}   {} particles   ETA {}m{:02d}s ",
+  fmt::print(stderr,
+             "\r  t = {:.3f} / {:.3f} s   real-time factor {:.3g}   {} particles   ETA {}m{:02d}s ",
              sim_time, end_time_, rtf, particles_, static_cast<int>(eta) / 60,
              static_cast<int>(eta) % 60);
   std::fflush(stderr);

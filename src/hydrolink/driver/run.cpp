@@ -45,7 +45,8 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["wall_time_s"] = t.wall_time;
   j["output_time_s"] = t.output_time;
   j["real_time_factor"] = t.wall_time > 0.0 ? t.sim_time / t.wall_time : 0.0;
-  j["particle_steps_per_second"] = t.wall_time > 0.0 ? double(n) * double(t.steps) / t.wall_time : 0.0;
+  j["particle_steps_per_second"] =
+      t.wall_time > 0.0 ? double(n) * double(t.steps) / t.wall_time : 0.0;
   j["mean_time_step_s"] = t.sim_time / steps;
   j["mean_density_error_percent"] = 100.0 * t.density_error_sum / steps;
   j["max_density_error_percent"] = 100.0 * t.density_error_max;
@@ -87,7 +88,8 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       const double next_frame = std::min(totals.frames / rate, options.end_time);
       const auto start = Clock::now();
       world.boundary.extend_planes(world.fluid.particles().x);
-      const sph::StepStats &s = world.fluid.step(world.boundary_view(), next_frame - world.fluid.time());
+      const sph::StepStats &s =
+          world.fluid.step(world.boundary_view(), next_frame - world.fluid.time());
       totals.wall_time += seconds_since(start);
       ++totals.steps;
       totals.sim_time = world.fluid.time();

@@ -20,8 +20,8 @@ struct RunTotals {
   std::size_t steps = 0;
   int frames = 0;
   double sim_time = 0.0;
-  double wall_time = 0.0;    // s spent stepping (output excluded)
-  double output_time = 0.0;  // s spent writing frames
+  double wall_time = 0.0;                                   // s spent stepping (output excluded)
+  double output_time = 0.0;                                 // s spent writing frames
   double density_error_sum = 0.0, density_error_max = 0.0;  // fractions, per-step averages
   long long density_iterations = 0, divergence_iterations = 0;
 };

@@ -23,12 +23,13 @@ void put_big_endian(std::vector<char> &buf, T value) {
   buf.insert(buf.end(), c, c + 4);
 }
 
-void put_text(std::vector<char> &buf, const std::string &s) { buf.insert(buf.end(), s.begin(), s.end()); }
+void put_text(std::vector<char> &buf, const std::string &s) {
+  buf.insert(buf.end(), s.begin(), s.end());
+}
 
 }  // namespace
 
-void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &p,
-                     double time) {
+void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &p, double time) {
   const std::size_t n = p.size();
   std::vector<std::uint32_t> by_id(n);
   for (std::uint32_t i = 0; i < n; ++i) by_id[p.id[i]] = i;
@@ -56,7 +57,9 @@ void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticle
   scalars("pressure", "float", [&](std::uint32_t i) { return p.pressure[i]; });
   scalars("id", "int", [&](std::uint32_t i) { return p.id[i]; });
   put_text(buf, "\n");
-  write_atomically(path, [&](std::ostream &out) { out.write(buf.data(), static_cast<std::streamsize>(buf.size())); });
+  write_atomically(path, [&](std::ostream &out) {
+    out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  });
 }
 
 }  // namespace hydrolink::io

@@ -54,24 +54,24 @@ struct Block {
 
 struct FluidPhase {
   std::string name;
-  double density = 1000.0;     // kg/m^3
-  double viscosity = 1e-6;     // kinematic, m^2/s
+  double density = 1000.0;  // kg/m^3
+  double viscosity = 1e-6;  // kinematic, m^2/s
   std::vector<Block> blocks;
 };
 
 struct SolverConfig {
-  double particle_radius = 0.0;        // m, required
+  double particle_radius = 0.0;  // m, required
   SolverKind solver = SolverKind::dfsph;
   KernelKind kernel = KernelKind::cubic;
   double cfl = 0.4;
-  double max_time_step = 0.005;         // s
-  double min_time_step = 1e-5;          // s
-  double max_density_error = 0.01;      // percent, average over particles
-  double max_divergence_error = 0.1;    // percent per second-step, DFSPH
+  double max_time_step = 0.005;       // s
+  double min_time_step = 1e-5;        // s
+  double max_density_error = 0.01;    // percent, average over particles
+  double max_divergence_error = 0.1;  // percent per second-step, DFSPH
   int max_iterations = 100;
-  double xsph = 0.05;                   // XSPH velocity smoothing coefficient, dimensionless
-  double speed_of_sound = 0.0;          // m/s, WCSPH; 0: 10x the free-fall speed of the fluid
-  double tait_exponent = 7.0;           // WCSPH
+  double xsph = 0.05;           // XSPH velocity smoothing coefficient, dimensionless
+  double speed_of_sound = 0.0;  // m/s, WCSPH; 0: 10x the free-fall speed of the fluid
+  double tait_exponent = 7.0;   // WCSPH
 };
 
 struct OutputConfig {
@@ -79,10 +79,10 @@ struct OutputConfig {
 };
 
 struct WorldConfig {
-  std::string file;            // absolute path of the SDF file
-  std::string name;            // world name
+  std::string file;  // absolute path of the SDF file
+  std::string name;  // world name
   Vec3 gravity{0, 0, -9.8};
-  double end_time = 1.0;       // s; default for `run` without --until
+  double end_time = 1.0;  // s; default for `run` without --until
   SolverConfig solver;
   std::vector<FluidPhase> fluids;
   OutputConfig output;

@@ -79,9 +79,10 @@ const std::vector<std::uint32_t> &CellGrid::sort_order(std::span<const Vec3f> po
     bool mixed = false;
     while (e < n && keys_[e] == keys_[b]) mixed |= !(coords_[order_[e]] == coords_[order_[b]]), ++e;
     if (mixed)
-      std::stable_sort(order_.begin() + b, order_.begin() + e, [&](std::uint32_t i, std::uint32_t j) {
-        return as_tuple(coords_[i]) < as_tuple(coords_[j]);
-      });
+      std::stable_sort(order_.begin() + b, order_.begin() + e,
+                       [&](std::uint32_t i, std::uint32_t j) {
+                         return as_tuple(coords_[i]) < as_tuple(coords_[j]);
+                       });
     b = e;
   }
   return order_;

@@ -17,7 +17,9 @@ namespace hydrolink::sph {
 class CubicKernel {
  public:
   explicit CubicKernel(float h)
-      : h_(h), inv_h_(1.0f / h), k_(8.0f / (std::numbers::pi_v<float> * h * h * h)),
+      : h_(h),
+        inv_h_(1.0f / h),
+        k_(8.0f / (std::numbers::pi_v<float> * h * h * h)),
         l_(48.0f / (std::numbers::pi_v<float> * h * h * h)) {}
 
   float support() const { return h_; }

@@ -9,12 +9,12 @@ namespace hydrolink::sph {
 enum class PressureSolverKind { dfsph, wcsph };
 
 struct FluidModel {
-  float particle_radius = 0.0f;  // m; particles sit on a lattice of spacing 2 r
+  float particle_radius = 0.0f;         // m; particles sit on a lattice of spacing 2 r
   AnyKernel kernel{CubicKernel(1.0f)};  // support 4 r
   PressureSolverKind solver = PressureSolverKind::dfsph;
   float cfl = 0.4f;
   float min_time_step = 1e-5f, max_time_step = 0.005f;  // s
-  float max_density_error = 1e-4f;     // fraction of rest density, average
+  float max_density_error = 1e-4f;                      // fraction of rest density, average
   float max_divergence_error = 1e-3f;  // fraction of rest density per time step, average
   int max_iterations = 100;
   float xsph = 0.05f;

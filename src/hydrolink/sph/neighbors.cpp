@@ -60,9 +60,9 @@ int gather_ranges(const CellGrid &grid, CellCoord c, IndexRange *out) {
 
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
-                    const CellGrid &fluid_grid,
-                    std::span<const Vec3f> xb, std::span<const float> volume_b,
-                    const CellGrid &boundary_grid, Neighbors &out) {
+                    const CellGrid &fluid_grid, std::span<const Vec3f> xb,
+                    std::span<const float> volume_b, const CellGrid &boundary_grid,
+                    Neighbors &out) {
   const float h2 = kernel.support() * kernel.support();
   const int threads = omp_get_max_threads();
   out.fluid.reset(x.size(), threads);
@@ -121,12 +121,10 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
 }
 
 template void find_neighbors(const CubicKernel &, std::span<const Vec3f>, std::span<const float>,
-                             const CellGrid &,
-                             std::span<const Vec3f>, std::span<const float>, const CellGrid &,
-                             Neighbors &);
+                             const CellGrid &, std::span<const Vec3f>, std::span<const float>,
+                             const CellGrid &, Neighbors &);
 template void find_neighbors(const WendlandKernel &, std::span<const Vec3f>, std::span<const float>,
-                             const CellGrid &,
-                             std::span<const Vec3f>, std::span<const float>, const CellGrid &,
-                             Neighbors &);
+                             const CellGrid &, std::span<const Vec3f>, std::span<const float>,
+                             const CellGrid &, Neighbors &);
 
 }  // namespace hydrolink::sph

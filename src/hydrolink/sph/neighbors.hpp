@@ -54,8 +54,7 @@ struct Neighbors {
 
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
-                    const CellGrid &fluid_grid,
-                    std::span<const Vec3f> xb, std::span<const float> volume_b,
-                    const CellGrid &boundary_grid, Neighbors &out);
+                    const CellGrid &fluid_grid, std::span<const Vec3f> xb,
+                    std::span<const float> volume_b, const CellGrid &boundary_grid, Neighbors &out);
 
 }  // namespace hydrolink::sph

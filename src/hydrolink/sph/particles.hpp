@@ -11,12 +11,12 @@
 namespace hydrolink::sph {
 
 struct FluidParticles {
-  std::vector<Vec3f> x;          // position, m
-  std::vector<Vec3f> v;          // velocity, m/s
-  std::vector<Vec3f> a;          // non-pressure acceleration of the current step, m/s^2
-  std::vector<float> density;    // SPH density, kg/m^3
-  std::vector<float> pressure;   // Pa
-  std::vector<float> mass;       // kg
+  std::vector<Vec3f> x;         // position, m
+  std::vector<Vec3f> v;         // velocity, m/s
+  std::vector<Vec3f> a;         // non-pressure acceleration of the current step, m/s^2
+  std::vector<float> density;   // SPH density, kg/m^3
+  std::vector<float> pressure;  // Pa
+  std::vector<float> mass;      // kg
   std::vector<float> rest_density;
   std::vector<float> viscosity;  // kinematic, m^2/s
   // Pressure over density squared (p / rho^2) of the last step's DFSPH solves: warm start.

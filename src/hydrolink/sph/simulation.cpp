@@ -29,8 +29,10 @@ void advect(StepContext &ctx) {
 }  // namespace
 
 Simulation::Simulation(FluidModel model, FluidParticles particles)
-    : model_(std::move(model)), particles_(std::move(particles)),
-      solver_(make_pressure_solver(model_.solver)), grid_(model_.support()),
+    : model_(std::move(model)),
+      particles_(std::move(particles)),
+      solver_(make_pressure_solver(model_.solver)),
+      grid_(model_.support()),
       dt_(model_.max_time_step) {}
 
 void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {
@@ -40,8 +42,8 @@ void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {
   grid_.index(particles_.x);
   std::visit(
       [&](const auto &kernel) {
-        find_neighbors(kernel, particles_.x, particles_.mass, grid_, boundary.x, boundary.volume, *boundary.grid,
-                       neighbors_);
+        find_neighbors(kernel, particles_.x, particles_.mass, grid_, boundary.x, boundary.volume,
+                       *boundary.grid, neighbors_);
       },
       model_.kernel);
 }

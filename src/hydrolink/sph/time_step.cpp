@@ -14,7 +14,10 @@ DivergenceError::DivergenceError(double t, std::int32_t id, const Vec3f &x, floa
           "simulation diverged at t = {:.6f} s: fluid particle {} at ({:.4g}, {:.4g}, {:.4g}) m "
           "moves at {:.4g} m/s (limit {:.4g} m/s = cfl * 2 r / min_time_step)",
           t, id, x.x(), x.y(), x.z(), v, limit)),
-      time(t), particle(id), position(x), speed(v) {}
+      time(t),
+      particle(id),
+      position(x),
+      speed(v) {}
 
 float choose_time_step(const StepContext &ctx, float bound, float limit, double time) {
   const FluidParticles &p = ctx.particles;

@@ -46,15 +46,19 @@ void iterate(StepContext &ctx, std::vector<float> &total, int min_iterations, fl
     for (std::int64_t i = 0; i < n; ++i) w.residual[i] = residual(i);
     // Convergence counts compression only, as in the papers: expansion at the free surface
     // is not an error.
-    error = deterministic_sum(n, [&](std::size_t i) {
-              return static_cast<double>(std::max(w.residual[i], 0.0f) / p.rest_density[i]);
-            }) / static_cast<double>(std::max<std::int64_t>(n, 1));
+    error = deterministic_sum(
+                n,
+                [&](std::size_t i) {
+                  return static_cast<double>(std::max(w.residual[i], 0.0f) / p.rest_density[i]);
+                }) /
+            static_cast<double>(std::max<std::int64_t>(n, 1));
     if ((iterations >= min_iterations && error <= tolerance) ||
         iterations >= ctx.model.max_iterations)
       break;
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      w.stiffness[i] = std::max(kRelaxation * w.residual[i] * to_stiffness * w.factor[i], -total[i]);
+      w.stiffness[i] =
+          std::max(kRelaxation * w.residual[i] * to_stiffness * w.factor[i], -total[i]);
       total[i] += w.stiffness[i];
     }
     apply_stiffness(ctx, w.stiffness, dt);

@@ -8,8 +8,10 @@ namespace hydrolink::sph {
 
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverKind kind) {
   switch (kind) {
-    case PressureSolverKind::dfsph: return std::make_unique<Dfsph>();
-    case PressureSolverKind::wcsph: return std::make_unique<Wcsph>();
+    case PressureSolverKind::dfsph:
+      return std::make_unique<Dfsph>();
+    case PressureSolverKind::wcsph:
+      return std::make_unique<Wcsph>();
   }
   return nullptr;
 }
@@ -30,9 +32,9 @@ void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt)
 
 double mean_relative(const FluidParticles &p, const std::vector<float> &residual) {
   if (p.size() == 0) return 0.0;
-  return deterministic_sum(p.size(), [&](std::size_t i) {
-           return static_cast<double>(residual[i] / p.rest_density[i]);
-         }) /
+  return deterministic_sum(
+             p.size(),
+             [&](std::size_t i) { return static_cast<double>(residual[i] / p.rest_density[i]); }) /
          static_cast<double>(p.size());
 }
 

@@ -20,7 +20,9 @@ class PressureSolver {
   // After the density stage, before the non-pressure forces.
   virtual void correct_divergence(StepContext &) {}
   // Largest time step the method allows, on top of the CFL condition.
-  virtual float max_time_step(const FluidModel &) const { return std::numeric_limits<float>::max(); }
+  virtual float max_time_step(const FluidModel &) const {
+    return std::numeric_limits<float>::max();
+  }
   // After the velocity prediction: makes the velocities push the density back to rest, and
   // sets particles.pressure.
   virtual void correct_density(StepContext &ctx) = 0;
