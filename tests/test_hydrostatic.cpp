@@ -84,13 +84,17 @@ Measured settle(scene::SolverKind solver, double end_time) {
   return out;
 }
 
-TEST(Hydrostatic, DfsphSettlesToRhoGH) {
-  const Measured m = settle(scene::SolverKind::dfsph, 1.2);
-  EXPECT_LT(m.mean_density_error, 0.001);
+void expect_at_rest(const Measured &m, double density_error, double pressure_error) {
+  EXPECT_LT(m.mean_density_error, density_error);
   for (std::size_t k = 0; k < m.depth.size(); ++k)
-    EXPECT_NEAR(m.pressure[k], m.expected[k], 0.05 * m.expected[k]) << "depth " << m.depth[k];
+    EXPECT_NEAR(m.pressure[k], m.expected[k], pressure_error * m.expected[k])
+        << "depth " << m.depth[k];
   EXPECT_EQ(m.particles_outside, 0);
   EXPECT_GT(m.deepest, -m.radius);  // no centre more than a radius into a wall
+}
+
+TEST(Hydrostatic, DfsphSettlesToRhoGH) {
+  expect_at_rest(settle(scene::SolverKind::dfsph, 1.2), 0.001, 0.05);
 }
 
 // WCSPH is compressible by design: the Tait equation with c = 10 x the free-fall speed over the
@@ -98,12 +102,7 @@ TEST(Hydrostatic, DfsphSettlesToRhoGH) {
 // average, and acoustic waves (period 4 H / c = 0.044 s) ring through the column; pressure is
 // averaged over the last 0.3 s, about seven periods, so it is held to 8 % and density to 0.5 %.
 TEST(Hydrostatic, WcsphSettlesToRhoGH) {
-  const Measured m = settle(scene::SolverKind::wcsph, 0.6);
-  EXPECT_LT(m.mean_density_error, 0.005);
-  for (std::size_t k = 0; k < m.depth.size(); ++k)
-    EXPECT_NEAR(m.pressure[k], m.expected[k], 0.08 * m.expected[k]) << "depth " << m.depth[k];
-  EXPECT_EQ(m.particles_outside, 0);
-  EXPECT_GT(m.deepest, -m.radius);  // no centre more than a radius into a wall
+  expect_at_rest(settle(scene::SolverKind::wcsph, 0.6), 0.005, 0.08);
 }
 
 }  // namespace
