@@ -39,7 +39,7 @@ int run_command(const RunArgs &args) {
   options.out = args.out;
   options.progress = !args.quiet && driver::Progress::stderr_is_terminal();
   const driver::RunTotals t = driver::run(*world, options);
-  if (!args.quiet)
+  if (options.progress)
     fmt::print("{} steps to t = {:.4g} s in {:.3g} s (real-time factor {:.3g}), {} frames in {}\n",
                t.steps, t.sim_time, t.wall_time, t.wall_time > 0 ? t.sim_time / t.wall_time : 0.0,
                t.frames, args.out);
