@@ -101,6 +101,12 @@ struct Measured {
   std::size_t near_support = 0;  // pairs within 1e-5 of h, where float and double may disagree
 };
 
+// |a - b|^2 in float, summed in the order find_neighbors sums it.
+float squared_distance(const Vec3f &a, const Vec3f &b) {
+  const float dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
 bool close(float a, float b) {
   return std::abs(a - b) <= 1e-6f * std::max(std::abs(a), std::abs(b)) || a == b;
 }
@@ -140,7 +146,7 @@ Measured expect_brute_force(const Kernel &kernel, const Scene &s, const Neighbor
     expected.clear();
     for (std::uint32_t j = 0; j < s.x.size(); ++j) {
       if (j == i) continue;
-      const float d2 = (xi - s.x[j]).squaredNorm();
+      const float d2 = squared_distance(xi, s.x[j]);
       const bool paired = d2 < h2;
       check_geometry(xi, s.x[j], paired, i);
       if (paired) expected.emplace_back(j, s.mass[j] * kernel.gradient_factor(std::sqrt(d2)));
@@ -162,7 +168,7 @@ Measured expect_brute_force(const Kernel &kernel, const Scene &s, const Neighbor
 
     expected.clear();
     for (std::uint32_t b = 0; b < s.xb.size(); ++b) {
-      const float d2 = (xi - s.xb[b]).squaredNorm();
+      const float d2 = squared_distance(xi, s.xb[b]);
       const bool paired = d2 < h2;
       check_geometry(xi, s.xb[b], paired, i);
       if (paired) expected.emplace_back(b, s.volume_b[b] * kernel.gradient_factor(std::sqrt(d2)));

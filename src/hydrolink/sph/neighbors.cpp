@@ -42,19 +42,51 @@ template class PairLists<BoundaryPair>;
 
 namespace {
 
-constexpr int kNeighbourCells = 27;
+// The points of the 27 cells around a cell in flat coordinate arrays, so that the distances from
+// a particle to all of them are one vectorised loop; selecting the close ones follows.
+class Candidates {
+ public:
+  void gather(const CellGrid &grid, CellCoord c, std::span<const Vec3f> points) {
+    n_ = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const IndexRange r = grid.find({c.x + dx, c.y + dy, c.z + dz});
+          reserve(n_ + (r.end - r.begin));
+          for (std::uint32_t j = r.begin; j < r.end; ++j, ++n_) {
+            x_[n_] = points[j].x(), y_[n_] = points[j].y(), z_[n_] = points[j].z();
+            index_[n_] = j;
+          }
+        }
+  }
 
-// The index ranges of the 27 cells around c that hold points.
-int gather_ranges(const CellGrid &grid, CellCoord c, IndexRange *out) {
-  int n = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const IndexRange r = grid.find({c.x + dx, c.y + dy, c.z + dz});
-        if (r.end > r.begin) out[n++] = r;
-      }
-  return n;
-}
+  // Appends {j, d^2} for every candidate j != self closer than sqrt(h2) to p; returns how many.
+  template <class Pair>
+  std::uint32_t append_within(const Vec3f &p, float h2, std::uint32_t self,
+                              std::vector<Pair> &pairs) {
+    const float px = p.x(), py = p.y(), pz = p.z();
+    float *__restrict d2 = d2_.data();
+    const float *__restrict x = x_.data(), *__restrict y = y_.data(), *__restrict z = z_.data();
+    for (std::uint32_t k = 0; k < n_; ++k) {
+      const float dx = px - x[k], dy = py - y[k], dz = pz - z[k];
+      d2[k] = dx * dx + dy * dy + dz * dz;
+    }
+    const std::size_t first = pairs.size();
+    for (std::uint32_t k = 0; k < n_; ++k)
+      if (d2[k] < h2 && index_[k] != self) pairs.push_back({index_[k], d2[k], 0.0f});
+    return static_cast<std::uint32_t>(pairs.size() - first);
+  }
+
+ private:
+  void reserve(std::size_t n) {
+    if (n <= x_.size()) return;
+    const std::size_t size = 2 * n + 64;
+    x_.resize(size), y_.resize(size), z_.resize(size), d2_.resize(size), index_.resize(size);
+  }
+  std::uint32_t n_ = 0;
+  std::vector<float> x_, y_, z_, d2_;
+  std::vector<std::uint32_t> index_;
+};
 
 }  // namespace
 
@@ -68,51 +100,39 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
   out.fluid.reset(x.size(), threads);
   out.boundary.reset(x.size(), threads);
   const auto cells = static_cast<std::int64_t>(fluid_grid.cell_count());
+  constexpr std::uint32_t kNotAFluidParticle = ~0u;
 #pragma omp parallel
   {
     const int t = omp_get_thread_num();
     auto &fluid_pairs = out.fluid.buffer(t);
     auto &boundary_pairs = out.boundary.buffer(t);
-    IndexRange fluid_ranges[kNeighbourCells], boundary_ranges[kNeighbourCells];
+    Candidates fluid, boundary;
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < cells; ++k) {
       const CellCoord c = fluid_grid.cell_coord(k);
-      const int nf = gather_ranges(fluid_grid, c, fluid_ranges);
-      const int nb = gather_ranges(boundary_grid, c, boundary_ranges);
+      fluid.gather(fluid_grid, c, x);
+      boundary.gather(boundary_grid, c, xb);
       const IndexRange own = fluid_grid.cell_range(k);
       for (std::uint32_t i = own.begin; i < own.end; ++i) {
-        const Vec3f xi = x[i];
-        // First the pairs, with the squared distance in the factor's slot; then the factors in
-        // a flat loop the compiler vectorises.
+        // The pairs hold d^2 in their factor slot until the kernel is evaluated over them.
         const auto first_fluid = static_cast<std::uint32_t>(fluid_pairs.size());
-        for (int r = 0; r < nf; ++r)
-          for (std::uint32_t j = fluid_ranges[r].begin; j < fluid_ranges[r].end; ++j) {
-            const float d2 = (xi - x[j]).squaredNorm();
-            if (d2 < h2 && j != i) fluid_pairs.push_back({j, d2, 0.0f});
-          }
-        const auto fluid_count = static_cast<std::uint32_t>(fluid_pairs.size()) - first_fluid;
-        for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + fluid_count; q != e; ++q) {
+        const std::uint32_t nf = fluid.append_within(x[i], h2, i, fluid_pairs);
+        for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + nf; q != e; ++q) {
           const float r = std::sqrt(q->mass_grad_factor);
           q->mass_grad_factor = mass[q->j] * kernel.gradient_factor(r);
           q->mass_kernel = mass[q->j] * kernel.value(r);
         }
-        out.fluid.record(i, t, first_fluid, fluid_count);
+        out.fluid.record(i, t, first_fluid, nf);
 
         const auto first_boundary = static_cast<std::uint32_t>(boundary_pairs.size());
-        for (int r = 0; r < nb; ++r)
-          for (std::uint32_t b = boundary_ranges[r].begin; b < boundary_ranges[r].end; ++b) {
-            const float d2 = (xi - xb[b]).squaredNorm();
-            if (d2 < h2) boundary_pairs.push_back({b, d2, 0.0f});
-          }
-        const auto boundary_count =
-            static_cast<std::uint32_t>(boundary_pairs.size()) - first_boundary;
-        for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + boundary_count;
-             q != e; ++q) {
+        const std::uint32_t nb =
+            boundary.append_within(x[i], h2, kNotAFluidParticle, boundary_pairs);
+        for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + nb; q != e; ++q) {
           const float r = std::sqrt(q->volume_grad_factor);
           q->volume_grad_factor = volume_b[q->b] * kernel.gradient_factor(r);
           q->volume_kernel = volume_b[q->b] * kernel.value(r);
         }
-        out.boundary.record(i, t, first_boundary, boundary_count);
+        out.boundary.record(i, t, first_boundary, nb);
       }
     }
   }
