@@ -1,7 +1,5 @@
 #include "hydrolink/sph/solvers/dfsph.hpp"
 
-#include "hydrolink/sph/parallel.hpp"
-
 #include <algorithm>
 
 namespace hydrolink::sph {
@@ -11,9 +9,10 @@ namespace {
 // complementarity problem rho* <= rho0, p >= 0, p (rho* - rho0) = 0. Each update uses the signed
 // error and the stiffness is projected back to >= 0, so stiffness carried over from the last
 // step (the warm start, taken whole) is taken back where the fluid no longer needs it. Signed
-// Jacobi updates need relaxation to converge; 0.5 is the factor IISPH uses (Ihmsen et al. 2014,
-// "Implicit incompressible SPH", Sec. 3.2). (With increments clamped at zero instead, a whole warm
-// start re-applies old collision impulses and the dam break blows up.)
+// Jacobi updates need relaxation to converge; 0.5 is the relaxed Jacobi factor of IISPH
+// (Ihmsen et al. 2014, "Implicit incompressible SPH", IEEE TVCG 20(3)). (With increments clamped
+// at zero instead, a whole warm start re-applies old collision impulses and the dam break blows
+// up.)
 constexpr float kRelaxation = 0.5f;
 
 // Particles with fewer neighbours sit at the free surface (a full 3D neighbourhood at support
@@ -44,14 +43,7 @@ void iterate(StepContext &ctx, std::vector<float> &total, int min_iterations, fl
   for (iterations = 0;; ++iterations) {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) w.residual[i] = residual(i);
-    // Convergence counts compression only, as in the papers: expansion at the free surface
-    // is not an error.
-    error = deterministic_sum(
-                n,
-                [&](std::size_t i) {
-                  return static_cast<double>(std::max(w.residual[i], 0.0f) / p.rest_density[i]);
-                }) /
-            static_cast<double>(std::max<std::int64_t>(n, 1));
+    error = mean_compression(p, w.residual);
     if ((iterations >= min_iterations && error <= tolerance) ||
         iterations >= ctx.model.max_iterations)
       break;

@@ -4,6 +4,8 @@
 #include "hydrolink/sph/solvers/dfsph.hpp"
 #include "hydrolink/sph/solvers/wcsph.hpp"
 
+#include <algorithm>
+
 namespace hydrolink::sph {
 
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverKind kind) {
@@ -30,11 +32,13 @@ void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt)
   }
 }
 
-double mean_relative(const FluidParticles &p, const std::vector<float> &residual) {
+double mean_compression(const FluidParticles &p, const std::vector<float> &residual) {
   if (p.size() == 0) return 0.0;
   return deterministic_sum(
              p.size(),
-             [&](std::size_t i) { return static_cast<double>(residual[i] / p.rest_density[i]); }) /
+             [&](std::size_t i) {
+               return static_cast<double>(std::max(residual[i], 0.0f) / p.rest_density[i]);
+             }) /
          static_cast<double>(p.size());
 }
 

@@ -33,7 +33,8 @@ std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverKind kind);
 // dv_i = -dt [...] as above, for the stiffness array beta.
 void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt);
 
-// Average of residual_i / rho0_i over the particles, deterministic.
-double mean_relative(const FluidParticles &p, const std::vector<float> &residual);
+// Average of max(residual_i, 0) / rho0_i over the particles, deterministic. Convergence counts
+// compression only, as in the papers: expansion at the free surface is not an error.
+double mean_compression(const FluidParticles &p, const std::vector<float> &residual);
 
 }  // namespace hydrolink::sph

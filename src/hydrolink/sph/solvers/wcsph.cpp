@@ -23,9 +23,9 @@ void Wcsph::correct_density(StepContext &ctx) {
     const float pressure = std::max(0.0f, rho0 * c2 / gamma * (std::pow(rho / rho0, gamma) - 1.0f));
     p.pressure[i] = pressure;
     w.stiffness[i] = pressure / (rho * rho);
-    w.residual[i] = std::max(rho - rho0, 0.0f);
+    w.residual[i] = rho - rho0;
   }
-  ctx.stats.density_error = mean_relative(p, w.residual);
+  ctx.stats.density_error = mean_compression(p, w.residual);
   ctx.stats.density_iterations = 0;
   apply_stiffness(ctx, w.stiffness, ctx.dt);
 }
