@@ -64,7 +64,6 @@ StaticBoundary::StaticBoundary(const std::vector<scene::Collision> &collisions,
     }
     for (const Vec3 &p : sample_surface(erode(c.shape, offset_), spacing)) {
       x_.push_back((c.pose * p).cast<float>());
-      collision_of_.push_back(static_cast<std::uint32_t>(k));
       ++count_[k];
     }
   }
@@ -78,7 +77,6 @@ void StaticBoundary::add_tile(PlaneTiles &plane, std::int64_t tu, std::int64_t t
       const float a = s * static_cast<float>(tu * kTilePoints + i);
       const float b = s * static_cast<float>(tv * kTilePoints + j);
       x_.push_back(plane.origin + a * plane.u + b * plane.v);
-      collision_of_.push_back(static_cast<std::uint32_t>(plane.collision));
     }
   count_[plane.collision] += kTilePoints * kTilePoints;
 }
@@ -118,13 +116,8 @@ bool StaticBoundary::extend_planes(std::span<const Vec3f> fluid_x) {
 void StaticBoundary::rebuild() {
   const std::vector<std::uint32_t> order = grid_.sort_order(x_);
   std::vector<Vec3f> x(x_.size());
-  std::vector<std::uint32_t> collision(x_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    x[i] = x_[order[i]];
-    collision[i] = collision_of_[order[i]];
-  }
+  for (std::size_t i = 0; i < order.size(); ++i) x[i] = x_[order[i]];
   x_.swap(x);
-  collision_of_.swap(collision);
   grid_.index(x_);
   volume_ = boundary_volumes(x_, grid_, kernel_);
 }

@@ -52,7 +52,6 @@ class StaticBoundary {
   std::vector<PlaneTiles> planes_;
   std::vector<Vec3f> x_;
   std::vector<float> volume_;
-  std::vector<std::uint32_t> collision_of_;
   std::vector<std::size_t> count_;
 };
 
