@@ -73,8 +73,8 @@ void print_info(std::ostream &out, const driver::World &world) {
   for (std::size_t k = 0; k < c.static_collisions.size(); ++k) {
     const scene::Collision &col = c.static_collisions[k];
     const auto t = col.pose.translation();
-    fmt::print(out, "  {}::{}::{}: {} at ({:.4g}, {:.4g}, {:.4g}), {} boundary particles\n", col.model,
-               col.link, col.name, describe(col.shape), t.x(), t.y(), t.z(),
+    fmt::print(out, "  {}::{}::{}: {} at ({:.4g}, {:.4g}, {:.4g}), {} boundary particles\n",
+               col.model, col.link, col.name, describe(col.shape), t.x(), t.y(), t.z(),
                world.boundary.count_of(k));
   }
   for (const std::string &w : c.warnings) fmt::print(out, "warning: {}\n", w);
