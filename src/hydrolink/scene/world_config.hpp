@@ -5,6 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -34,6 +37,11 @@ struct Ellipsoid {
 };
 struct Plane {
   Vec3 normal;  // unit, in the collision frame; the plane passes through the origin
+};
+// A closed triangle surface; triangles are counter-clockwise seen from outside.
+struct TriangleMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
 };
 using Shape = std::variant<Box, Sphere, Cylinder, Capsule, Ellipsoid, Plane>;
 
