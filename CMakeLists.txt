@@ -20,6 +20,8 @@ find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ignition-physics5 REQUIRED COMPONENTS sdf mesh)
+find_package(ignition-plugin1 REQUIRED COMPONENTS loader)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(HYDROLINK_NATIVE AND NOT HYDROLINK_SANITIZE)
@@ -36,6 +38,10 @@ add_library(hydrolink_core STATIC
   src/hydrolink/boundary/sampling.cpp
   src/hydrolink/boundary/static_boundary.cpp
   src/hydrolink/boundary/wall_offset.cpp
+  src/hydrolink/boundary/moving_boundary.cpp
+  src/hydrolink/boundary/boundary_set.cpp
+  src/hydrolink/rigid/gz/gz_world.cpp
+  src/hydrolink/coupling/exchange.cpp
   src/hydrolink/sph/particles.cpp
   src/hydrolink/sph/cell_grid.cpp
   src/hydrolink/sph/neighbors.cpp
@@ -46,17 +52,21 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/solvers/dfsph.cpp
   src/hydrolink/sph/solvers/wcsph.cpp
   src/hydrolink/sph/time_step.cpp
+  src/hydrolink/sph/boundary_impulse.cpp
   src/hydrolink/sph/simulation.cpp
   src/hydrolink/driver/build.cpp
   src/hydrolink/driver/run.cpp
   src/hydrolink/driver/progress.cpp
+  src/hydrolink/driver/frame_writer.cpp
   src/hydrolink/io/vtk.cpp
   src/hydrolink/io/frames_csv.cpp
+  src/hydrolink/io/bodies_csv.cpp
   src/hydrolink/io/atomic_file.cpp
 )
 target_include_directories(hydrolink_core PUBLIC src)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12 OpenMP::OpenMP_CXX
-  nlohmann_json::nlohmann_json fmt::fmt)
+  nlohmann_json::nlohmann_json fmt::fmt ignition-physics5::ignition-physics5-sdf
+  ignition-physics5::ignition-physics5-mesh ignition-plugin1::loader)
 
 add_executable(hydrolink app/main.cpp app/info.cpp)
 target_link_libraries(hydrolink PRIVATE hydrolink_core CLI11::CLI11)

@@ -44,9 +44,10 @@ void print_info(std::ostream &out, const driver::World &world) {
              c.gravity.z());
   fmt::print(out,
              "fluid particles         {} ({} lattice points inside static collisions removed)\n",
-             world.fluid.particles().size(), world.removed_particles);
+             world.fluid.particles().size(), world.removed_by_walls);
   fmt::print(out, "boundary particles      {} (spacing {:.4g} m, {:.4g} m below the surfaces)\n",
-             world.boundary.size(), world.boundary.spacing(), world.boundary.offset());
+             world.boundary.size(), world.boundary.walls().spacing(),
+             world.boundary.walls().offset());
   fmt::print(out, "parameters\n");
   fmt::print(out, "  particle_radius       {} m (kernel support {} m)\n", s.particle_radius,
              m.support());
@@ -75,7 +76,7 @@ void print_info(std::ostream &out, const driver::World &world) {
     const auto t = col.pose.translation();
     fmt::print(out, "  {}::{}::{}: {} at ({:.4g}, {:.4g}, {:.4g}), {} boundary particles\n",
                col.model, col.link, col.name, describe(col.shape), t.x(), t.y(), t.z(),
-               world.boundary.count_of(k));
+               world.boundary.walls().count_of(k));
   }
   for (const std::string &w : c.warnings) fmt::print(out, "warning: {}\n", w);
 }

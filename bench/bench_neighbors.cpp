@@ -31,6 +31,10 @@ void BM_FindNeighbors(benchmark::State &state) {
   std::vector<Vec3f> sorted_b(xb.size());
   for (std::size_t i = 0; i < border.size(); ++i) sorted_b[i] = xb[border[i]];
   boundary_grid.index(sorted_b);
+  hydrolink::sph::BoundaryView walls;
+  walls.x = sorted_b;
+  walls.volume = volume;
+  walls.grids[0] = {&boundary_grid, 0};
   hydrolink::sph::Neighbors nb;
   const hydrolink::sph::CubicKernel kernel(h);
   for (auto _ : state) {
@@ -38,7 +42,7 @@ void BM_FindNeighbors(benchmark::State &state) {
     std::vector<Vec3f> sorted(x.size());
     for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = x[order[i]];
     grid.index(sorted);
-    hydrolink::sph::find_neighbors(kernel, sorted, mass, grid, sorted_b, volume, boundary_grid, nb);
+    hydrolink::sph::find_neighbors(kernel, sorted, mass, grid, walls, nb);
     benchmark::DoNotOptimize(nb.fluid.pair_count());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(x.size()));

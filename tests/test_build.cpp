@@ -24,7 +24,7 @@ scene::WorldConfig open_block(scene::KernelKind kernel) {
 TEST(Build, LatticeStartsAtRestDensity) {
   for (const auto kernel : {scene::KernelKind::cubic, scene::KernelKind::wendland}) {
     auto world = driver::build_world(open_block(kernel));
-    world->fluid.step(world->boundary_view(), 1e-9);  // computes densities, moves nothing
+    world->step(1e-9);  // computes densities, moves nothing
     const auto &p = world->fluid.particles();
     ASSERT_EQ(p.size(), 1000u);
     double worst = 0.0;
@@ -49,7 +49,7 @@ TEST(Build, RemovesLatticePointsInsideStaticCollisions) {
   auto world = driver::build_world(c);
   // Lattice centres sit at 0.01 + 0.02 k; those at 0.05 .. 0.15 are inside the box or on its
   // faces (closer than half a radius): 6 per axis.
-  EXPECT_EQ(world->removed_particles, 216u);
+  EXPECT_EQ(world->removed_by_walls, 216u);
   for (const auto &x : world->fluid.particles().x)
     EXPECT_FALSE(((x.array() - 0.1f).abs() < 0.05f).all()) << x.transpose();
 }

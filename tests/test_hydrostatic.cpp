@@ -35,7 +35,7 @@ Measured settle(scene::SolverKind solver, double end_time) {
   const double g = config.gravity.norm(), rho0 = config.fluids[0].density;
   const double r = config.solver.particle_radius, h = 4.0 * r;
   const auto &p = world->fluid.particles();
-  const double offset = world->boundary.offset();
+  const double offset = world->boundary.walls().offset();
   // Free surface at rest: the fluid's volume at rest density over the tank's area.
   double mass = 0.0;
   for (float m : p.mass) mass += m;

@@ -272,22 +272,60 @@ TEST_F(LoadWorld, NestedModelsComposeAndInheritStatic) {
   EXPECT_TRUE(c.warnings.empty());
 }
 
-TEST_F(LoadWorld, WarnsAboutNonStaticModelsAndIgnoresTheirCollisions) {
+TEST_F(LoadWorld, ReadsTheLinksAndJointsOfMovingModels) {
+  const std::string text = world(kRadius + kFluid,
+                                 "    <model name=\"arm\">\n"
+                                 "      <pose>1 0 0 0 0 0</pose>\n"
+                                 "      <link name=\"base\">\n"
+                                 "        <pose>0 0 2 0 0 0</pose>\n"
+                                 "        <inertial><pose>0 0 0.1 0 0 0</pose><mass>3</mass>\n"
+                                 "        </inertial>\n" +
+                                     collision("hull", "<box><size>1 1 1</size></box>") +
+                                     "      </link>\n"
+                                     "      <link name=\"tip\"><pose>0 1 2 0 0 0</pose></link>\n"
+                                     "      <joint name=\"hinge\" type=\"revolute\">\n"
+                                     "        <parent>base</parent><child>tip</child>\n"
+                                     "        <axis><xyz>0 0 1</xyz></axis>\n"
+                                     "      </joint>\n"
+                                     "    </model>\n");
+  const WorldConfig c = load_world(write(text));
+  EXPECT_TRUE(c.static_collisions.empty());
+  ASSERT_EQ(c.links.size(), 2u);
+  const Link &base = c.links[0];
+  EXPECT_EQ(base.model, "arm");
+  EXPECT_EQ(base.name, "base");
+  EXPECT_DOUBLE_EQ(base.mass, 3.0);
+  EXPECT_TRUE(base.center_of_mass.isApprox(Vec3(0, 0, 0.1)));
+  EXPECT_TRUE(base.pose.translation().isApprox(Vec3(1, 0, 2)));
+  ASSERT_EQ(base.collisions.size(), 1u);
+  EXPECT_TRUE(base.collisions[0].pose.translation().isApprox(Vec3::Zero()));  // link frame
+  EXPECT_DOUBLE_EQ(c.links[1].mass, 1.0);  // sdformat's default
+  ASSERT_EQ(c.joints.size(), 1u);
+  EXPECT_EQ(c.joints[0].name, "hinge");
+  EXPECT_EQ(c.joints[0].type, "revolute");
+  EXPECT_EQ(c.joints[0].parent, "base");
+  EXPECT_EQ(c.joints[0].child, "tip");
+}
+
+TEST_F(LoadWorld, MovingLinkWithZeroMass) {
+  const std::string text = world(kRadius + kFluid,
+                                 "    <model name=\"boat\">\n"
+                                 "      <link name=\"hull\">\n"
+                                 "        <inertial><mass>0</mass></inertial>\n" +
+                                     collision("hull", "<box><size>1 1 1</size></box>") +
+                                     "      </link>\n"
+                                     "    </model>\n");
+  expect_error(text, "mass", "<mass>", "needs a positive mass");
+}
+
+TEST_F(LoadWorld, PlaneOnAMovingLink) {
   const std::string text = world(kRadius + kFluid,
                                  "    <model name=\"boat\">\n"
                                  "      <link name=\"hull\">\n" +
-                                     collision("hull", "<box><size>1 1 1</size></box>") +
-                                     collision("odd", "<heightmap><uri>x.png</uri></heightmap>") +
+                                     collision("deck", "<plane><normal>0 0 1</normal></plane>") +
                                      "      </link>\n"
                                      "    </model>\n");
-  const std::string path = write(text);
-  const WorldConfig c = load_world(path);
-  EXPECT_TRUE(c.static_collisions.empty());
-  ASSERT_EQ(c.warnings.size(), 1u);
-  EXPECT_NE(c.warnings[0].find("model 'boat'"), std::string::npos) << c.warnings[0];
-  EXPECT_NE(c.warnings[0].find("not simulated yet"), std::string::npos) << c.warnings[0];
-  const std::string prefix = path + ":" + std::to_string(line_of(text, "<model")) + ": <model>: ";
-  EXPECT_EQ(c.warnings[0].rfind(prefix, 0), 0u) << c.warnings[0];
+  expect_error(text, "plane", "<plane>", "cannot belong to a moving model");
 }
 
 TEST_F(LoadWorld, MakesRelativePathsAbsolute) {

@@ -32,6 +32,13 @@ struct Scene {
   std::vector<float> volume_b, mass;  // mass follows from id, so it survives moves
   std::vector<std::uint32_t> id;      // original index of each fluid point, kept through moves
   CellGrid fluid_grid, boundary_grid;
+  BoundaryView boundary() const {
+    BoundaryView v;
+    v.x = xb;
+    v.volume = volume_b;
+    v.grids[0] = {&boundary_grid, 0};
+    return v;
+  }
 };
 
 template <class T>
@@ -276,11 +283,11 @@ template <class Kernel>
 Measured check_all(const Kernel &kernel, const Scene &s, const std::string &what) {
   const int default_threads = omp_get_max_threads();
   Neighbors nb, one, three;
-  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, nb);
+  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.boundary(), nb);
   omp_set_num_threads(1);
-  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, one);
+  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.boundary(), one);
   omp_set_num_threads(3);
-  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, three);
+  find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.boundary(), three);
   omp_set_num_threads(default_threads);
   expect_identical(nb, one, what + " (1 thread vs default)");
   expect_identical(nb, three, what + " (3 threads vs default)");
@@ -392,7 +399,7 @@ TEST(Neighbors, NegativeCoordinatesAndCellBoundaries) {
   // Interior points have 6 + 12 + 8 = 26 neighbours at h/2, h/sqrt(2), sqrt(3) h/2, and one
   // more within h of the origin, where the extra -0 point sits.
   Neighbors nb;
-  find_neighbors(CubicKernel(h), s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, nb);
+  find_neighbors(CubicKernel(h), s.x, s.mass, s.fluid_grid, s.boundary(), nb);
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     if ((s.x[i].array().abs() < 0.9f).all()) {
       EXPECT_EQ(nb.fluid.of(i).size(), s.x[i].norm() < h ? 27u : 26u) << s.x[i].transpose();
@@ -442,7 +449,7 @@ TEST(Neighbors, AfterPointsMove) {
       s.id.resize(2000);
     }
     sort_and_index(s);
-    find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.xb, s.volume_b, s.boundary_grid, reused);
+    find_neighbors(kernel, s.x, s.mass, s.fluid_grid, s.boundary(), reused);
     const std::string what = "after move " + std::to_string(round + 1);
     expect_brute_force(kernel, s, reused, what + " (reused lists)");
     check_all(kernel, s, what);
@@ -459,21 +466,23 @@ TEST(Neighbors, EmptyAndSingle) {
   const CubicKernel kernel(kH);
   Scene empty = make_scene(kH, {});
   Neighbors nb;
-  find_neighbors(kernel, empty.x, empty.mass, empty.fluid_grid, empty.xb, empty.volume_b,
-                 empty.boundary_grid, nb);
+  find_neighbors(kernel, empty.x, empty.mass, empty.fluid_grid, empty.boundary(), nb);
   EXPECT_EQ(nb.fluid.particle_count(), 0u);
   EXPECT_EQ(nb.fluid.pair_count(), 0u);
   // A lone particle is not its own neighbour, even with a boundary particle at the same place.
   Scene one = make_scene(kH, {Vec3f(0.1f, 0.1f, 0.1f)}, {Vec3f(0.1f, 0.1f, 0.1f)}, {1e-6f});
-  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, one.xb, one.volume_b, one.boundary_grid,
-                 nb);
+  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, one.boundary(), nb);
   ASSERT_EQ(nb.fluid.particle_count(), 1u);
   EXPECT_EQ(nb.fluid.of(0).size(), 0u);
   ASSERT_EQ(nb.boundary.of(0).size(), 1u);
   EXPECT_EQ(nb.boundary.of(0)[0].volume_grad_factor, 0.0f);  // gradient at r = 0 vanishes
-  // A grid that was never indexed (no boundary yet) finds nothing.
+  // A grid that was never indexed (no boundary yet) finds nothing; nor does no grid at all.
   CellGrid never(kH);
-  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, {}, {}, never, nb);
+  BoundaryView unindexed;
+  unindexed.grids[0] = {&never, 0};
+  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, unindexed, nb);
+  EXPECT_EQ(nb.boundary.of(0).size(), 0u);
+  find_neighbors(kernel, one.x, one.mass, one.fluid_grid, BoundaryView{}, nb);
   EXPECT_EQ(nb.boundary.of(0).size(), 0u);
 }
 

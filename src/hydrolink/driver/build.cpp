@@ -1,11 +1,13 @@
 #include "hydrolink/driver/build.hpp"
 
 #include "hydrolink/boundary/sampling.hpp"
+#include "hydrolink/rigid/gz/gz_world.hpp"
 #include "hydrolink/scene/input_error.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 namespace hydrolink::driver {
 namespace {
@@ -47,14 +49,15 @@ sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::Any
   return p;
 }
 
-// Lattice points inside a static collision, or closer to its surface than half a radius.
-std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Collision> &walls,
+// Lattice points inside a collision (poses in world coordinates), or closer to its surface
+// than half a radius.
+std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Collision> &shapes,
                             double radius) {
   std::vector<bool> remove(p.size(), false);
   std::size_t count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Eigen::Vector3d x = p.x[i].cast<double>();
-    for (const scene::Collision &c : walls)
+    for (const scene::Collision &c : shapes)
       if (boundary::signed_distance(c.shape, c.pose.inverse() * x) < 0.5 * radius) {
         remove[i] = true;
         ++count;
@@ -74,6 +77,17 @@ float automatic_speed_of_sound(const sph::FluidParticles &p, const Eigen::Vector
   float lo = up.dot(p.x[0]), hi = lo;
   for (const sph::Vec3f &x : p.x) lo = std::min(lo, up.dot(x)), hi = std::max(hi, up.dot(x));
   return static_cast<float>(10.0 * std::sqrt(2.0 * g * (hi - lo + 2.0 * radius)));
+}
+
+// The links' collisions at their initial poses, in world coordinates.
+std::vector<scene::Collision> link_collisions(const std::vector<scene::Link> &links) {
+  std::vector<scene::Collision> out;
+  for (const scene::Link &l : links)
+    for (scene::Collision c : l.collisions) {
+      c.pose = l.pose * c.pose;
+      out.push_back(std::move(c));
+    }
+  return out;
 }
 
 }  // namespace
@@ -102,11 +116,12 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = make_fluid_model(config);
   const double r = config.solver.particle_radius;
   sph::FluidParticles particles = fill_blocks(config, model.kernel, r);
-  const std::size_t removed = remove_overlaps(particles, config.static_collisions, r);
+  const std::size_t removed_by_walls = remove_overlaps(particles, config.static_collisions, r);
+  const std::size_t removed_by_links = remove_overlaps(particles, link_collisions(config.links), r);
   if (particles.size() == 0)
     throw scene::InputError(
         fmt::format("{}: <fluid>: the blocks hold no particle (each block must be at least 2 * "
-                    "particle_radius = {} m on every axis and not inside a static collision)",
+                    "particle_radius = {} m on every axis and not inside a collision)",
                     config.file, 2.0 * r));
   if (model.solver == sph::PressureSolverKind::wcsph) {
     if (model.speed_of_sound == 0.0f)
@@ -122,11 +137,26 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
           "{:.3g} s (cfl * 2 r / c), below min_time_step = {:.3g} s",
           config.file, model.speed_of_sound, dt, model.min_time_step));
   }
-  boundary::StaticBoundary walls(config.static_collisions, 2.0 * r, kBoundarySpacing * 2.0 * r,
-                                 model.kernel);
-  walls.extend_planes(particles.x);
-  auto world = std::unique_ptr<World>(new World{
-      config, std::move(walls), sph::Simulation(std::move(model), std::move(particles)), removed});
+  if (config.links.size() >= std::numeric_limits<std::uint16_t>::max())
+    throw scene::InputError(fmt::format("{}: {} moving links, at most {} are supported",
+                                        config.file, config.links.size(),
+                                        std::numeric_limits<std::uint16_t>::max() - 1));
+  const double spacing = kBoundarySpacing * 2.0 * r;
+  boundary::BoundarySet boundary(
+      boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
+      boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel));
+  std::unique_ptr<rigid::RigidWorld> rigid;
+  if (!config.links.empty()) rigid = rigid::make_gz_world(config);
+  auto world = std::unique_ptr<World>(new World{config,
+                                          std::move(boundary),
+                                          sph::Simulation(std::move(model), std::move(particles)),
+                                          std::move(rigid),
+                                          {},
+                                          removed_by_walls,
+                                          removed_by_links});
+  // Boundaries in place before the first step, for `info` and the first frame.
+  if (world->rigid) world->rigid->read_links(world->exchange.links);
+  world->boundary.update(world->exchange.links, world->fluid.particles().x);
   return world;
 }
 

@@ -1,8 +1,10 @@
 // Turns a WorldConfig into a runnable world: the fluid model and its particles on their
-// lattice, and the static boundary particles.
+// lattice, the boundary particles of static walls and moving links, and the rigid world.
 #pragma once
 
-#include "hydrolink/boundary/static_boundary.hpp"
+#include "hydrolink/boundary/boundary_set.hpp"
+#include "hydrolink/coupling/exchange.hpp"
+#include "hydrolink/rigid/rigid_world.hpp"
 #include "hydrolink/scene/world_config.hpp"
 #include "hydrolink/sph/simulation.hpp"
 
@@ -12,12 +14,16 @@ namespace hydrolink::driver {
 
 struct World {
   scene::WorldConfig config;
-  boundary::StaticBoundary boundary;
+  boundary::BoundarySet boundary;
   sph::Simulation fluid;
-  std::size_t removed_particles = 0;  // fluid lattice points inside or on a static collision
+  std::unique_ptr<rigid::RigidWorld> rigid;  // null when no model moves
+  coupling::ExchangeState exchange;
+  std::size_t removed_by_walls = 0;  // fluid lattice points inside or on a static collision
+  std::size_t removed_by_links = 0;  // ... on a moving link at its initial pose
 
-  sph::BoundaryView boundary_view() const {
-    return {boundary.x(), boundary.volume(), &boundary.grid()};
+  // One exchange (fluid step and rigid sub-steps) no longer than max_dt.
+  const sph::StepStats &step(double max_dt) {
+    return coupling::exchange(fluid, boundary, rigid.get(), exchange, max_dt);
   }
 };
 

@@ -1,9 +1,8 @@
 #include "hydrolink/driver/run.hpp"
 
 #include "hydrolink/driver/progress.hpp"
+#include "hydrolink/driver/frame_writer.hpp"
 #include "hydrolink/io/atomic_file.hpp"
-#include "hydrolink/io/frames_csv.hpp"
-#include "hydrolink/io/vtk.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
 #include <fmt/format.h>
@@ -38,7 +37,8 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["threads"] = omp_get_max_threads();
   j["fluid_particles"] = n;
   j["boundary_particles"] = world.boundary.size();
-  j["removed_particles"] = world.removed_particles;
+  j["removed_particles"] = world.removed_by_walls;
+  j["removed_by_bodies"] = world.removed_by_links;
   j["steps"] = t.steps;
   j["frames"] = t.frames;
   j["sim_time_s"] = t.sim_time;
@@ -61,18 +61,13 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
 
 RunTotals run(World &world, const RunOptions &options, const StepObserver &observer) {
   const double rate = world.config.output.rate;
-  std::optional<io::FrameIndex> index;
-  if (options.write_frames) {
-    std::filesystem::create_directories(options.out / "fluid");
-    index.emplace(options.out / "frames.csv");
-  }
+  std::optional<FrameWriter> frames;
+  if (options.write_frames) frames.emplace(options.out, world);
   RunTotals totals;
   auto write_frame = [&] {
-    if (!options.write_frames) return;
+    if (!frames) return;
     const auto start = Clock::now();
-    const std::string file = fmt::format("fluid/fluid_{:06d}.vtk", totals.frames);
-    io::write_fluid_vtk(options.out / file, world.fluid.particles(), world.fluid.time());
-    index->add(totals.frames, world.fluid.time(), file);
+    frames->write(world, totals.frames);
     totals.output_time += seconds_since(start);
   };
   write_frame();
@@ -87,10 +82,9 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     while (world.fluid.time() < options.end_time - eps) {
       const double next_frame = std::min(totals.frames / rate, options.end_time);
       const auto start = Clock::now();
-      world.boundary.extend_planes(world.fluid.particles().x);
-      const sph::StepStats &s =
-          world.fluid.step(world.boundary_view(), next_frame - world.fluid.time());
+      const sph::StepStats &s = world.step(next_frame - world.fluid.time());
       totals.wall_time += seconds_since(start);
+      if (frames) frames->add_exchange(world, s.dt);
       ++totals.steps;
       totals.sim_time = world.fluid.time();
       totals.density_error_sum += s.density_error;

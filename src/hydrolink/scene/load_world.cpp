@@ -11,14 +11,18 @@
 #include <sdf/Ellipsoid.hh>
 #include <sdf/Geometry.hh>
 #include <sdf/Heightmap.hh>
+#include <sdf/Joint.hh>
 #include <sdf/Link.hh>
 #include <sdf/Mesh.hh>
 #include <sdf/Model.hh>
 #include <sdf/ParserConfig.hh>
+#include <sdf/Physics.hh>
 #include <sdf/Plane.hh>
 #include <sdf/Root.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/World.hh>
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -182,17 +186,27 @@ class SceneReader {
     // A model inside a static model cannot move either.
     const bool is_static = parent_static || model.Static();
     const Pose pose = parent_pose * resolve_pose(model, file_);
-    if (!is_static && model.LinkCount() > 0) {
-      config_.warnings.push_back(location_prefix(model.Element(), file_) + "model '" + name +
-                                 "' is not static: it is not simulated yet (neither a boundary "
-                                 "nor a rigid body), its collisions are ignored");
+    if (!is_static && !scope.empty()) {
+      fail_at(model.Element(), file_,
+              "model '" + name +
+                  "': a non-static model nested in another model is not supported yet (make it "
+                  "a top-level model of the world)");
     }
     for (uint64_t l = 0; l < model.LinkCount(); ++l) {
       const sdf::Link &link = *model.LinkByIndex(l);
       const Pose link_pose = pose * resolve_pose(link, file_);
-      for (uint64_t c = 0; c < link.CollisionCount(); ++c) {
-        read_collision(*link.CollisionByIndex(c), link_pose, is_static, name, link.Name());
+      if (is_static) {
+        for (uint64_t c = 0; c < link.CollisionCount(); ++c) {
+          Collision out = read_collision(*link.CollisionByIndex(c), name, link.Name(), false);
+          out.pose = link_pose * out.pose;
+          config_.static_collisions.push_back(std::move(out));
+        }
+      } else {
+        config_.links.push_back(read_link(link, link_pose, name));
       }
+    }
+    if (!is_static) {
+      for (uint64_t j = 0; j < model.JointCount(); ++j) read_joint(*model.JointByIndex(j), name);
     }
     for (uint64_t m = 0; m < model.ModelCount(); ++m) {
       read_model(*model.ModelByIndex(m), pose, is_static, name);
@@ -200,8 +214,48 @@ class SceneReader {
   }
 
  private:
-  void read_collision(const sdf::Collision &collision, const Pose &link_pose, bool is_static,
-                      const std::string &model, const std::string &link) {
+  Link read_link(const sdf::Link &link, const Pose &link_pose, const std::string &model) {
+    Link out;
+    out.model = model;
+    out.name = link.Name();
+    out.pose = link_pose;
+    out.location = where(link.Element(), file_);
+    out.mass = link.Inertial().MassMatrix().Mass();
+    if (!(std::isfinite(out.mass) && out.mass > 0)) {
+      sdf::ElementPtr at = link.Element();
+      if (at->HasElement("inertial")) {
+        at = at->GetElement("inertial");
+        if (at->HasElement("mass")) at = at->GetElement("mass");
+      }
+      fail_at(at, file_,
+              fmt::format("link '{}' of model '{}' has mass {}: a moving link needs a positive "
+                          "mass",
+                          link.Name(), model, out.mass));
+    }
+    out.center_of_mass = to_eigen(link.Inertial().Pose().Pos());
+    for (uint64_t c = 0; c < link.CollisionCount(); ++c) {
+      out.collisions.push_back(read_collision(*link.CollisionByIndex(c), model, link.Name(), true));
+    }
+    return out;
+  }
+
+  void read_joint(const sdf::Joint &joint, const std::string &model) {
+    static const std::map<sdf::JointType, std::string> names{
+        {sdf::JointType::BALL, "ball"},         {sdf::JointType::CONTINUOUS, "continuous"},
+        {sdf::JointType::FIXED, "fixed"},       {sdf::JointType::GEARBOX, "gearbox"},
+        {sdf::JointType::PRISMATIC, "prismatic"}, {sdf::JointType::REVOLUTE, "revolute"},
+        {sdf::JointType::REVOLUTE2, "revolute2"}, {sdf::JointType::SCREW, "screw"},
+        {sdf::JointType::UNIVERSAL, "universal"}};
+    const auto type = names.find(joint.Type());
+    config_.joints.push_back(Joint{model, joint.Name(),
+                                   type == names.end() ? "invalid" : type->second,
+                                   joint.ParentLinkName(), joint.ChildLinkName(),
+                                   where(joint.Element(), file_)});
+  }
+
+  // The collision with its pose relative to its link.
+  Collision read_collision(const sdf::Collision &collision, const std::string &model,
+                           const std::string &link, bool moving) {
     const std::string what =
         "collision '" + collision.Name() + "' of link '" + link + "' in model '" + model + "'";
     const sdf::Geometry &geom = *collision.Geom();
@@ -211,13 +265,12 @@ class SceneReader {
                   ": meshes are not supported yet (use box, sphere, cylinder, capsule, ellipsoid "
                   "or plane)");
     }
-    if (!is_static) return;
 
     Collision out;
     out.model = model;
     out.link = link;
     out.name = collision.Name();
-    out.pose = link_pose * resolve_pose(collision, file_);
+    out.pose = resolve_pose(collision, file_);
     out.location = where(collision.Element(), file_);
     const auto require = [&](bool ok, const sdf::ElementPtr &elem, const std::string &message) {
       if (!ok) fail_at(elem, file_, what + ": " + message);
@@ -259,6 +312,8 @@ class SceneReader {
         break;
       }
       case sdf::GeometryType::PLANE: {
+        require(!moving, geom.PlaneShape()->Element(),
+                "a plane is infinite and cannot belong to a moving model (make the model static)");
         // <size> is ignored on purpose: planes are infinite for us.
         const Vec3 normal = to_eigen(geom.PlaneShape()->Normal());
         require(normal.allFinite() && normal.norm() > 0, geom.PlaneShape()->Element(),
@@ -282,7 +337,7 @@ class SceneReader {
                          : "<" + kind + "> collisions are not supported"));
       }
     }
-    config_.static_collisions.push_back(std::move(out));
+    return out;
   }
 
   const std::string &file_;
@@ -427,6 +482,14 @@ WorldConfig load_world(const std::string &path) {
       fail_at(world_elem->GetElement("gravity"), file, "must be three finite numbers");
     }
     throw InputError(error_text(file, std::nullopt, "gravity", "must be three finite numbers"));
+  }
+
+  if (const sdf::Physics *physics = world.PhysicsDefault()) {
+    config.rigid_step = physics->MaxStepSize();
+    if (!(std::isfinite(config.rigid_step) && config.rigid_step > 0)) {
+      fail_at(physics->Element()->GetElement("max_step_size"), file,
+              "the rigid-body step must be positive");
+    }
   }
 
   sdf::ElementPtr plugin;

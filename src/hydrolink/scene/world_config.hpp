@@ -47,9 +47,26 @@ using Shape = std::variant<Box, Sphere, Cylinder, Capsule, Ellipsoid, Plane>;
 
 struct Collision {
   std::string model, link, name;
-  Pose pose = Pose::Identity();  // collision frame in world coordinates
+  // Collision frame in world coordinates (static collisions) or in its link's frame (links
+  // of moving models).
+  Pose pose = Pose::Identity();
   Shape shape;
   std::string location{};  // "FILE:LINE" of the <collision>, for error messages
+};
+
+// A link of a non-static model: a rigid body the rigid engine moves and the fluid pushes.
+struct Link {
+  std::string model, name;  // model: scoped name (outer::inner) for nested models
+  Pose pose = Pose::Identity();  // initial link frame in world coordinates
+  double mass = 0.0;             // kg
+  Vec3 center_of_mass = Vec3::Zero();  // in the link frame
+  std::vector<Collision> collisions;   // poses relative to the link frame
+  std::string location{};
+};
+
+struct Joint {
+  std::string model, name, type, parent, child;
+  std::string location{};
 };
 
 enum class SolverKind { dfsph, wcsph };
@@ -95,7 +112,10 @@ struct WorldConfig {
   std::vector<FluidPhase> fluids;
   OutputConfig output;
   std::vector<Collision> static_collisions;
-  std::vector<std::string> warnings;  // e.g. non-static models that are not simulated yet
+  std::vector<Link> links;    // of non-static models, in SDF order
+  std::vector<Joint> joints;  // of non-static models
+  double rigid_step = 0.001;  // s, <physics><max_step_size>
+  std::vector<std::string> warnings;
 };
 
 }  // namespace hydrolink::scene

@@ -1,18 +1,32 @@
-// What the fluid core knows of boundaries: particles with a volume, indexed in a cell grid,
-// and (for moving bodies) a velocity. Empty velocity means a static boundary.
+// What the fluid core knows of boundaries: particles with a volume and a velocity, each owned
+// by an impulse slot (slot 0: static walls; slot k: moving body k - 1), indexed in cell grids
+// that each cover a contiguous range of the particles. The fluid hands back one impulse per
+// slot (see BoundaryImpulse).
 #pragma once
 
 #include "hydrolink/sph/cell_grid.hpp"
 #include "hydrolink/sph/types.hpp"
 
+#include <array>
+#include <cstdint>
 #include <span>
 
 namespace hydrolink::sph {
 
+// A grid over the boundary particles [first, first + its point count); unused if grid is null.
+struct BoundaryGrid {
+  const CellGrid *grid = nullptr;
+  std::uint32_t first = 0;
+};
+
 struct BoundaryView {
   std::span<const Vec3f> x;
-  std::span<const float> volume;
-  const CellGrid *grid = nullptr;
+  std::span<const float> volume;    // Akinci et al. 2012, eq. (4)
+  std::span<const Vec3f> velocity;  // m/s; zero for static walls
+  std::span<const std::uint16_t> owner;
+  std::size_t owner_count = 1;
+  std::array<BoundaryGrid, 2> grids{};
+  float max_speed = 0.0f;  // largest |velocity|, for the CFL condition
 };
 
 }  // namespace hydrolink::sph

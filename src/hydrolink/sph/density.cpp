@@ -10,6 +10,7 @@ void compute_density(StepContext &ctx) {
   Workspace &w = ctx.work;
   const auto n = static_cast<std::int64_t>(p.size());
   w.boundary_gradient.resize(n);
+  w.boundary_flux.resize(n);
   w.neighbour_count.resize(n);
   const float w0 = std::visit([](const auto &k) { return k.value(0.0f); }, ctx.model.kernel);
 #pragma omp parallel for schedule(static)
@@ -20,13 +21,17 @@ void compute_density(StepContext &ctx) {
     for (const FluidPair &q : fluid) rho += q.mass_kernel;
     float boundary_volume = 0.0f;
     Vec3f boundary_gradient = Vec3f::Zero();
+    float boundary_flux = 0.0f;
     const auto boundary = ctx.neighbors.boundary.of(i);
     for (const BoundaryPair &q : boundary) {
       boundary_volume += q.volume_kernel;
-      boundary_gradient += q.volume_grad_factor * (xi - ctx.boundary.x[q.b]);
+      const Vec3f g = q.volume_grad_factor * (xi - ctx.boundary.x[q.b]);
+      boundary_gradient += g;
+      boundary_flux += ctx.boundary.velocity[q.b].dot(g);
     }
     p.density[i] = rho + p.rest_density[i] * boundary_volume;
     w.boundary_gradient[i] = boundary_gradient;
+    w.boundary_flux[i] = boundary_flux;
     w.neighbour_count[i] = static_cast<std::uint16_t>(std::min<std::size_t>(
         fluid.size() + boundary.size(), std::numeric_limits<std::uint16_t>::max()));
   }

@@ -46,14 +46,17 @@ namespace {
 // a particle to all of them are one vectorised loop; selecting the close ones follows.
 class Candidates {
  public:
-  void gather(const CellGrid &grid, CellCoord c, std::span<const Vec3f> points) {
-    n_ = 0;
+  void clear() { n_ = 0; }
+
+  // Adds the points of grid's cells around c; grid index j is point first + j.
+  void gather(const CellGrid &grid, CellCoord c, std::span<const Vec3f> points,
+              std::uint32_t first = 0) {
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const IndexRange r = grid.find({c.x + dx, c.y + dy, c.z + dz});
           reserve(n_ + (r.end - r.begin));
-          for (std::uint32_t j = r.begin; j < r.end; ++j, ++n_) {
+          for (std::uint32_t j = first + r.begin; j < first + r.end; ++j, ++n_) {
             x_[n_] = points[j].x(), y_[n_] = points[j].y(), z_[n_] = points[j].z();
             index_[n_] = j;
           }
@@ -92,8 +95,7 @@ class Candidates {
 
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
-                    const CellGrid &fluid_grid, std::span<const Vec3f> xb,
-                    std::span<const float> volume_b, const CellGrid &boundary_grid,
+                    const CellGrid &fluid_grid, const BoundaryView &boundary_view,
                     Neighbors &out) {
   const float h2 = kernel.support() * kernel.support();
   const int threads = omp_get_max_threads();
@@ -110,8 +112,11 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < cells; ++k) {
       const CellCoord c = fluid_grid.cell_coord(k);
+      fluid.clear();
       fluid.gather(fluid_grid, c, x);
-      boundary.gather(boundary_grid, c, xb);
+      boundary.clear();
+      for (const BoundaryGrid &g : boundary_view.grids)
+        if (g.grid) boundary.gather(*g.grid, c, boundary_view.x, g.first);
       const IndexRange own = fluid_grid.cell_range(k);
       for (std::uint32_t i = own.begin; i < own.end; ++i) {
         // The pairs hold d^2 in their factor slot until the kernel is evaluated over them.
@@ -129,8 +134,8 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
             boundary.append_within(x[i], h2, kNotAFluidParticle, boundary_pairs);
         for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + nb; q != e; ++q) {
           const float r = std::sqrt(q->volume_grad_factor);
-          q->volume_grad_factor = volume_b[q->b] * kernel.gradient_factor(r);
-          q->volume_kernel = volume_b[q->b] * kernel.value(r);
+          q->volume_grad_factor = boundary_view.volume[q->b] * kernel.gradient_factor(r);
+          q->volume_kernel = boundary_view.volume[q->b] * kernel.value(r);
         }
         out.boundary.record(i, t, first_boundary, nb);
       }
@@ -141,10 +146,8 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
 }
 
 template void find_neighbors(const CubicKernel &, std::span<const Vec3f>, std::span<const float>,
-                             const CellGrid &, std::span<const Vec3f>, std::span<const float>,
-                             const CellGrid &, Neighbors &);
+                             const CellGrid &, const BoundaryView &, Neighbors &);
 template void find_neighbors(const WendlandKernel &, std::span<const Vec3f>, std::span<const float>,
-                             const CellGrid &, std::span<const Vec3f>, std::span<const float>,
-                             const CellGrid &, Neighbors &);
+                             const CellGrid &, const BoundaryView &, Neighbors &);
 
 }  // namespace hydrolink::sph

@@ -1,9 +1,10 @@
 // Neighbour lists of the fluid particles, towards other fluid particles and towards boundary
 // particles, each entry carrying its kernel gradient so that the solver iterations never
 // evaluate the kernel again. Built once per step from two CellGrids whose cell size is the
-// kernel support.
+// kernel support (the boundary's: one per range of boundary particles).
 #pragma once
 
+#include "hydrolink/sph/boundary_view.hpp"
 #include "hydrolink/sph/cell_grid.hpp"
 #include "hydrolink/sph/types.hpp"
 
@@ -54,7 +55,6 @@ struct Neighbors {
 
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
-                    const CellGrid &fluid_grid, std::span<const Vec3f> xb,
-                    std::span<const float> volume_b, const CellGrid &boundary_grid, Neighbors &out);
+                    const CellGrid &fluid_grid, const BoundaryView &boundary, Neighbors &out);
 
 }  // namespace hydrolink::sph

@@ -42,8 +42,7 @@ void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {
   grid_.index(particles_.x);
   std::visit(
       [&](const auto &kernel) {
-        find_neighbors(kernel, particles_.x, particles_.mass, grid_, boundary.x, boundary.volume,
-                       *boundary.grid, neighbors_);
+        find_neighbors(kernel, particles_.x, particles_.mass, grid_, boundary, neighbors_);
       },
       model_.kernel);
 }
@@ -52,6 +51,7 @@ const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
   stats_ = {};
   StepContext ctx{model_, particles_, neighbors_, boundary, work_, stats_, dt_};
   sort_and_find_neighbors(boundary);
+  work_.pressure_impulse.assign(particles_.size(), 0.0f);
   compute_density(ctx);
   solver_->correct_divergence(ctx);
   add_gravity(ctx);
@@ -60,6 +60,7 @@ const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
   ctx.dt = choose_time_step(ctx, solver_->max_time_step(model_), static_cast<float>(max_dt), time_);
   predict_velocity(ctx);
   solver_->correct_density(ctx);
+  sum_boundary_impulses(ctx, impulses_);
   advect(ctx);
 
   dt_ = ctx.dt;

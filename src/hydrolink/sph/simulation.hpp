@@ -2,6 +2,7 @@
 // list of its stages. No global state: any number of simulations can live in one process.
 #pragma once
 
+#include "hydrolink/sph/boundary_impulse.hpp"
 #include "hydrolink/sph/boundary_view.hpp"
 #include "hydrolink/sph/cell_grid.hpp"
 #include "hydrolink/sph/model.hpp"
@@ -24,6 +25,8 @@ class Simulation {
   const FluidModel &model() const { return model_; }
   const FluidParticles &particles() const { return particles_; }
   const Neighbors &neighbors() const { return neighbors_; }
+  // What the fluid exerted on each boundary owner in the last step (see BoundaryView::owner).
+  const std::vector<BoundaryImpulse> &boundary_impulses() const { return impulses_; }
   double time() const { return time_; }
   std::size_t steps() const { return steps_; }
 
@@ -37,6 +40,7 @@ class Simulation {
   Neighbors neighbors_;
   Workspace work_;
   StepStats stats_;
+  std::vector<BoundaryImpulse> impulses_;
   double time_ = 0.0;
   float dt_;
   std::size_t steps_ = 0;

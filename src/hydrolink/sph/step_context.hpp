@@ -14,6 +14,11 @@ namespace hydrolink::sph {
 // Per-step scratch arrays, recomputed every step (never carried across a reorder).
 struct Workspace {
   std::vector<Vec3f> boundary_gradient;  // sum_b V_b grad W_ib
+  std::vector<float> boundary_flux;      // sum_b V_b v_b . grad W_ib
+  // What the boundary impulses are rebuilt from after the step: sum of dt * beta_i over every
+  // application of pressure, and the velocity the viscosity stage saw.
+  std::vector<float> pressure_impulse;
+  std::vector<Vec3f> viscosity_velocity;
   std::vector<float> factor;             // DFSPH alpha_i (here without the rho_i factor)
   std::vector<float> residual;           // density error or density rate of the iteration
   std::vector<float> stiffness;          // p / rho^2 of the current iteration

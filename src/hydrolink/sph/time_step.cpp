@@ -29,7 +29,9 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
   const float v = speed(fastest);
   if (!std::isfinite(v) || v > m.speed_limit())
     throw DivergenceError(time, p.id[fastest], p.x[fastest], v, m.speed_limit());
-  if (v > 0.0f) dt = std::min(dt, m.cfl * m.diameter() / v);
+  // A moving body must not pass through the fluid's particles in one step either.
+  const float fastest_speed = std::max(v, ctx.boundary.max_speed);
+  if (fastest_speed > 0.0f) dt = std::min(dt, m.cfl * m.diameter() / fastest_speed);
   dt = std::max(dt, std::min(m.min_time_step, limit));
   // Split what is left before the limit into two equal steps rather than leave a sliver.
   if (limit > dt && limit < 2.0f * dt) dt = 0.5f * limit;

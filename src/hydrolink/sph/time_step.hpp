@@ -1,4 +1,4 @@
-// Time step stage: the CFL condition dt = cfl * 2r / max_i |v_i + dt a_i| within the model's
+// Time step stage: the CFL condition dt = cfl * 2r / max(|v_i + dt a_i|, |v_b|) within the model's
 // bounds, and the divergence check (a NaN, or a speed the minimum time step cannot follow).
 #pragma once
 

@@ -13,7 +13,27 @@
 
 namespace hydrolink::sph {
 
-// Adds the viscous acceleration to particles.a.
+inline constexpr float kMorrisDimensionFactor = 2.0f * (3 + 2);
+
+// eps = 0.01 h^2 keeps the term finite for coincident particles.
+inline float morris_epsilon(const FluidModel &model) {
+  return 0.01f * model.support() * model.support();
+}
+
+// One pair's term without the dimension factor: nu/rho (v_ij . x_ij) / (|x_ij|^2 + eps) times
+// the pair's weighted kernel gradient factor (m_j or V_b folded in) times x_ij.
+inline Vec3f morris_term(float nu_over_rho, const Vec3f &dv, const Vec3f &r, float eps,
+                         float grad_factor) {
+  return (nu_over_rho * dv.dot(r) / (r.squaredNorm() + eps) * grad_factor) * r;
+}
+
+// nu_i / rho_i of the wall term: the boundary particle stands in for fluid of mass rho0_i V_b.
+inline float wall_viscosity(const FluidParticles &p, std::size_t i) {
+  return p.viscosity[i] * p.rest_density[i] / p.density[i];
+}
+
+// Adds the viscous acceleration to particles.a, and keeps the velocities it saw in
+// work.viscosity_velocity (cleared when no particle is viscous) for the wall reactions.
 void add_viscosity(StepContext &ctx);
 
 }  // namespace hydrolink::sph

@@ -19,12 +19,12 @@ constexpr float kRelaxation = 0.5f;
 // 4 r holds about 33).
 constexpr std::uint16_t kMinNeighboursForDivergence = 20;
 
-// Drho_i/Dt = sum_j m_j (v_i - v_j) . grad W_ij + rho0_i v_i . sum_b V_b grad W_ib
-// (static boundary: v_b = 0).
+// Drho_i/Dt = sum_j m_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
 inline float density_rate(const StepContext &ctx, std::int64_t i) {
   const FluidParticles &p = ctx.particles;
   const Vec3f xi = p.x[i], vi = p.v[i];
-  float rate = p.rest_density[i] * vi.dot(ctx.work.boundary_gradient[i]);
+  float rate =
+      p.rest_density[i] * (vi.dot(ctx.work.boundary_gradient[i]) - ctx.work.boundary_flux[i]);
   for (const FluidPair &q : ctx.neighbors.fluid.of(i))
     rate += q.mass_grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
   return rate;

@@ -29,6 +29,7 @@ void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt)
     for (const FluidPair &q : ctx.neighbors.fluid.of(i))
       s += ((bi + beta[q.j]) * q.mass_grad_factor) * (xi - p.x[q.j]);
     p.v[i] -= dt * s;
+    ctx.work.pressure_impulse[i] += dt * bi;
   }
 }
 

@@ -1,0 +1,46 @@
+#include "hydrolink/boundary/boundary_set.hpp"
+
+#include <algorithm>
+
+namespace hydrolink::boundary {
+
+BoundarySet::BoundarySet(StaticBoundary walls, MovingBoundary links)
+    : walls_(std::move(walls)), links_(std::move(links)) {
+  copy_walls();
+}
+
+void BoundarySet::copy_walls() {
+  const std::size_t first = links_.size(), n = first + walls_.size();
+  x_.resize(n), velocity_.resize(n), volume_.resize(n), owner_.resize(n);
+  std::copy(walls_.x().begin(), walls_.x().end(), x_.begin() + first);
+  std::copy(walls_.volume().begin(), walls_.volume().end(), volume_.begin() + first);
+  std::fill(velocity_.begin() + first, velocity_.end(), Vec3f::Zero());
+  std::fill(owner_.begin() + first, owner_.end(), 0);
+}
+
+void BoundarySet::update(std::span<const rigid::LinkState> motion, std::span<const Vec3f> fluid_x) {
+  if (walls_.extend_planes(fluid_x)) copy_walls();
+  if (links_.size() == 0) return;
+  links_.place(motion);
+  std::copy(links_.x().begin(), links_.x().end(), x_.begin());
+  std::copy(links_.velocity().begin(), links_.velocity().end(), velocity_.begin());
+  std::copy(links_.volume().begin(), links_.volume().end(), volume_.begin());
+  std::transform(links_.link().begin(), links_.link().end(), owner_.begin(),
+                 [](std::uint16_t link) { return static_cast<std::uint16_t>(link + 1); });
+}
+
+sph::BoundaryView BoundarySet::view() const {
+  sph::BoundaryView v;
+  v.x = x_;
+  v.volume = volume_;
+  v.velocity = velocity_;
+  v.owner = owner_;
+  v.owner_count = 1 + links_.link_count();
+  const auto first_wall = static_cast<std::uint32_t>(links_.size());
+  v.grids = {sph::BoundaryGrid{links_.size() > 0 ? &links_.grid() : nullptr, 0},
+             sph::BoundaryGrid{&walls_.grid(), first_wall}};
+  v.max_speed = links_.max_speed();
+  return v;
+}
+
+}  // namespace hydrolink::boundary

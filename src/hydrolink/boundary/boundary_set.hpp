@@ -1,0 +1,36 @@
+// All boundary particles as the fluid sees them: the moving links' particles first (owner
+// slots 1..links), then the static walls' (slot 0), in one set of arrays with one cell grid per
+// range. Refreshed at every exchange.
+#pragma once
+
+#include "hydrolink/boundary/moving_boundary.hpp"
+#include "hydrolink/boundary/static_boundary.hpp"
+#include "hydrolink/sph/boundary_view.hpp"
+
+namespace hydrolink::boundary {
+
+class BoundarySet {
+ public:
+  BoundarySet(StaticBoundary walls, MovingBoundary links);
+
+  // Places the links at `motion`, samples plane tiles the fluid has come near, and refreshes
+  // the arrays the view points into.
+  void update(std::span<const rigid::LinkState> motion, std::span<const Vec3f> fluid_x);
+
+  // Valid until the next update().
+  sph::BoundaryView view() const;
+  const StaticBoundary &walls() const { return walls_; }
+  const MovingBoundary &links() const { return links_; }
+  std::size_t size() const { return x_.size(); }
+
+ private:
+  void copy_walls();
+
+  StaticBoundary walls_;
+  MovingBoundary links_;
+  std::vector<Vec3f> x_, velocity_;
+  std::vector<float> volume_;
+  std::vector<std::uint16_t> owner_;
+};
+
+}  // namespace hydrolink::boundary

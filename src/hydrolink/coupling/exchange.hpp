@@ -1,0 +1,29 @@
+// One exchange between the fluid and the rigid world, as the coupling contract of
+// ../shared/ARCHITECTURE.md lays it out:
+//   read link states -> place boundaries -> fluid step -> link wrenches -> rigid sub-steps
+#pragma once
+
+#include "hydrolink/boundary/boundary_set.hpp"
+#include "hydrolink/rigid/rigid_world.hpp"
+#include "hydrolink/sph/simulation.hpp"
+
+#include <vector>
+
+namespace hydrolink::coupling {
+
+// What crossed between the two sides in the last exchange.
+struct ExchangeState {
+  std::vector<rigid::LinkState> links;  // at the start of the exchange
+  std::vector<rigid::Wrench> wrenches;  // the fluid's, applied over the exchange
+};
+
+// rigid may be null when the world has no moving link. Throws sph::DivergenceError.
+const sph::StepStats &exchange(sph::Simulation &fluid, boundary::BoundarySet &boundary,
+                               rigid::RigidWorld *rigid, ExchangeState &state, double max_dt);
+
+// Force and torque about the centre of mass that a constant wrench needs to deliver `impulse`
+// over dt.
+rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const rigid::Vec3 &center_of_mass,
+                        double dt);
+
+}  // namespace hydrolink::coupling

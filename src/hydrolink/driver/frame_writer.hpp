@@ -1,0 +1,32 @@
+// The per-frame outputs of a run: fluid/fluid_NNNNNN.vtk, frames.csv and, when models move,
+// bodies.csv with the fluid wrench of each link averaged over the frame interval.
+#pragma once
+
+#include "hydrolink/driver/build.hpp"
+#include "hydrolink/io/bodies_csv.hpp"
+#include "hydrolink/io/frames_csv.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace hydrolink::driver {
+
+class FrameWriter {
+ public:
+  FrameWriter(const std::filesystem::path &out, const World &world);
+
+  // After every exchange: adds its wrenches, weighted by its time step, to the frame's mean.
+  void add_exchange(const World &world, double dt);
+  void write(const World &world, int frame);
+
+ private:
+  std::filesystem::path out_;
+  io::FrameIndex index_;
+  std::optional<io::BodyTable> bodies_;
+  std::vector<rigid::Wrench> impulse_;  // sum of wrench * dt since the last frame
+  double interval_ = 0.0;
+  std::vector<rigid::LinkState> states_;
+};
+
+}  // namespace hydrolink::driver

@@ -1,0 +1,17 @@
+// RigidWorld on gz-physics 5 (ignition-physics) with its dartsim plugin, loaded at run time
+// from the engine directory of the installed package. The world is built from the same SDF file
+// the scene was read from (sdf::ConstructSdfWorld); mesh collisions are attached afterwards,
+// because dartsim does not build them from SDF.
+#pragma once
+
+#include "hydrolink/rigid/rigid_world.hpp"
+#include "hydrolink/scene/world_config.hpp"
+
+#include <memory>
+
+namespace hydrolink::rigid {
+
+// Throws scene::InputError when the engine cannot load the world.
+std::unique_ptr<RigidWorld> make_gz_world(const scene::WorldConfig &config);
+
+}  // namespace hydrolink::rigid

@@ -1,0 +1,23 @@
+// What the rigid world tells the fluid about a link, and what the fluid hands back, in world
+// coordinates (the coupling contract of ../shared/ARCHITECTURE.md).
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace hydrolink::rigid {
+
+using Vec3 = Eigen::Vector3d;
+
+struct LinkState {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // link frame
+  Vec3 center_of_mass = Vec3::Zero();
+  Vec3 linear_velocity = Vec3::Zero();  // of the centre of mass
+  Vec3 angular_velocity = Vec3::Zero();
+};
+
+struct Wrench {
+  Vec3 force = Vec3::Zero();   // N
+  Vec3 torque = Vec3::Zero();  // N m, about the centre of mass
+};
+
+}  // namespace hydrolink::rigid
