@@ -20,6 +20,7 @@ find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ignition-common4 REQUIRED COMPONENTS graphics)
 find_package(ignition-physics5 REQUIRED COMPONENTS sdf mesh)
 find_package(ignition-plugin1 REQUIRED COMPONENTS loader)
 
@@ -35,9 +36,12 @@ endif()
 add_library(hydrolink_core STATIC
   src/hydrolink/scene/load_world.cpp
   src/hydrolink/scene/sdf_element.cpp
+  src/hydrolink/scene/mesh_file.cpp
   src/hydrolink/boundary/sampling.cpp
+  src/hydrolink/boundary/mesh_shape.cpp
   src/hydrolink/boundary/static_boundary.cpp
   src/hydrolink/boundary/wall_offset.cpp
+  src/hydrolink/boundary/shape_mesh.cpp
   src/hydrolink/boundary/moving_boundary.cpp
   src/hydrolink/boundary/boundary_set.cpp
   src/hydrolink/rigid/gz/gz_world.cpp
@@ -59,11 +63,13 @@ add_library(hydrolink_core STATIC
   src/hydrolink/driver/progress.cpp
   src/hydrolink/driver/frame_writer.cpp
   src/hydrolink/io/vtk.cpp
+  src/hydrolink/io/bodies_vtk.cpp
   src/hydrolink/io/frames_csv.cpp
   src/hydrolink/io/bodies_csv.cpp
   src/hydrolink/io/atomic_file.cpp
 )
 target_include_directories(hydrolink_core PUBLIC src)
+target_link_libraries(hydrolink_core PUBLIC ignition-common4::ignition-common4-graphics)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12 OpenMP::OpenMP_CXX
   nlohmann_json::nlohmann_json fmt::fmt ignition-physics5::ignition-physics5-sdf
   ignition-physics5::ignition-physics5-mesh ignition-plugin1::loader)

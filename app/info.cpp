@@ -25,12 +25,40 @@ std::string describe(const scene::Shape &shape) {
     std::string operator()(const scene::Ellipsoid &e) const {
       return fmt::format("ellipsoid radii {} {} {} m", e.radii.x(), e.radii.y(), e.radii.z());
     }
+    std::string operator()(const scene::Mesh &m) const {
+      return fmt::format("mesh {} (scale {} {} {}, {} triangles)", m.file, m.scale.x(),
+                         m.scale.y(), m.scale.z(), m.surface->triangles.size());
+    }
     std::string operator()(const scene::Plane &p) const {
       return fmt::format("plane, normal {} {} {} (infinite; sampled where the fluid reaches)",
                          p.normal.x(), p.normal.y(), p.normal.z());
     }
   } visitor;
   return std::visit(visitor, shape);
+}
+
+void print_moving_models(std::ostream &out, const driver::World &world) {
+  const scene::WorldConfig &c = world.config;
+  fmt::print(out, "moving links            {} ({} fluid lattice points they overlapped removed; "
+                  "rigid step {} s)\n",
+             c.links.size(), world.removed_by_links, c.rigid_step);
+  std::string model;
+  for (std::size_t k = 0; k < c.links.size(); ++k) {
+    const scene::Link &l = c.links[k];
+    if (l.model != model) fmt::print(out, "  model '{}'\n", model = l.model);
+    const auto t = l.pose.translation();
+    fmt::print(out,
+               "    link '{}': mass {} kg, at ({:.4g}, {:.4g}, {:.4g}), {} collision(s), {} "
+               "boundary particles\n",
+               l.name, l.mass, t.x(), t.y(), t.z(), l.collisions.size(),
+               world.boundary.links().count_of(k));
+    for (const scene::Collision &col : l.collisions)
+      fmt::print(out, "      {}: {}\n", col.name, describe(col.shape));
+  }
+  fmt::print(out, "joints                  {}\n", c.joints.size());
+  for (const scene::Joint &j : c.joints)
+    fmt::print(out, "  {}::{}: {}, parent '{}', child '{}'\n", j.model, j.name, j.type, j.parent,
+               j.child);
 }
 
 }  // namespace
@@ -78,6 +106,7 @@ void print_info(std::ostream &out, const driver::World &world) {
                col.model, col.link, col.name, describe(col.shape), t.x(), t.y(), t.z(),
                world.boundary.walls().count_of(k));
   }
+  print_moving_models(out, world);
   for (const std::string &w : c.warnings) fmt::print(out, "warning: {}\n", w);
 }
 

@@ -10,6 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(
   build-essential cmake g++
   libeigen3-dev libsdformat-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  libignition-common-dev libignition-physics-dev libignition-plugin-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )

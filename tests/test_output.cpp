@@ -2,6 +2,7 @@
 // frames.csv and summary.json.
 #include "validation_support.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -106,14 +107,17 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   std::ifstream csv(out / "frames.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "frame,time,file");
+  EXPECT_EQ(line, "frame,time,file,bodies_file");
   std::vector<std::pair<double, std::string>> frames;
   while (std::getline(csv, line)) {
     std::istringstream row(line);
-    std::string frame, time, file;
+    std::string frame, time, file, bodies;
     std::getline(row, frame, ',');
     std::getline(row, time, ',');
-    std::getline(row, file);
+    std::getline(row, file, ',');
+    std::getline(row, bodies);
+    EXPECT_EQ(bodies, fmt::format("bodies/bodies_{:06d}.vtk", frames.size()));
+    EXPECT_TRUE(fs::exists(out / bodies)) << bodies;
     EXPECT_EQ(std::stoi(frame), static_cast<int>(frames.size()));
     frames.emplace_back(std::stod(time), file);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 namespace hydrolink::boundary {
 namespace {
@@ -101,6 +102,10 @@ std::vector<Vec3> sample(const scene::Capsule &c, double spacing) {
 
 std::vector<Vec3> sample(const scene::Plane &, double) { return {}; }  // see PlaneTiles
 
+std::vector<Vec3> sample(const scene::Mesh &m, double spacing) {
+  return sample_mesh_surface(*m.surface, spacing);
+}
+
 double distance(const scene::Box &box, const Vec3 &p) {
   const Vec3 q = p.cwiseAbs() - 0.5 * box.size;
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
@@ -137,6 +142,10 @@ scene::Shape eroded(const scene::Ellipsoid &e, double t) {
   return scene::Ellipsoid{e.radii.unaryExpr([&](double x) { return shrink(x, t); })};
 }
 scene::Shape eroded(const scene::Plane &p, double) { return p; }  // moved by the caller
+scene::Shape eroded(const scene::Mesh &m, double t) {
+  return scene::Mesh{m.file, m.scale,
+                     std::make_shared<const scene::TriangleMesh>(erode_mesh(*m.surface, t))};
+}
 
 }  // namespace
 
@@ -148,8 +157,24 @@ std::vector<Vec3> sample_surface(const scene::Shape &shape, double spacing) {
   return std::visit([&](const auto &s) { return sample(s, spacing); }, shape);
 }
 
+ShapeDistance::ShapeDistance(const scene::Shape &shape) : shape_(&shape) {
+  if (const auto *m = std::get_if<scene::Mesh>(&shape))
+    mesh_ = std::make_shared<const MeshDistance>(*m->surface);
+}
+
+double ShapeDistance::operator()(const Vec3 &p, double max_distance) const {
+  return std::visit(
+      [&](const auto &s) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(s)>, scene::Mesh>)
+          return (*mesh_)(p, max_distance);
+        else
+          return distance(s, p);
+      },
+      *shape_);
+}
+
 double signed_distance(const scene::Shape &shape, const Vec3 &p) {
-  return std::visit([&](const auto &s) { return distance(s, p); }, shape);
+  return ShapeDistance(shape)(p);
 }
 
 }  // namespace hydrolink::boundary

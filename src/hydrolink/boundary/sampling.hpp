@@ -4,8 +4,11 @@
 // sampled tile by tile where the fluid reaches them: see PlaneTiles.
 #pragma once
 
+#include "hydrolink/boundary/mesh_shape.hpp"
 #include "hydrolink/scene/world_config.hpp"
 
+#include <limits>
+#include <memory>
 #include <vector>
 
 namespace hydrolink::boundary {
@@ -22,6 +25,20 @@ scene::Shape erode(const scene::Shape &shape, double depth);
 
 // Signed distance from a point in the shape's frame to its surface, negative inside. Exact
 // for all shapes but the ellipsoid, where it is a first-order estimate with the right sign.
+// Built once per shape: a mesh's bounding-volume hierarchy is made here.
+class ShapeDistance {
+ public:
+  explicit ShapeDistance(const scene::Shape &shape);
+  // Beyond max_distance, meshes may return any value >= max_distance (see MeshDistance).
+  double operator()(const Vec3 &p,
+                    double max_distance = std::numeric_limits<double>::infinity()) const;
+
+ private:
+  const scene::Shape *shape_;
+  std::shared_ptr<const MeshDistance> mesh_;
+};
+
+// One query; build a ShapeDistance for many.
 double signed_distance(const scene::Shape &shape, const Vec3 &p);
 
 }  // namespace hydrolink::boundary

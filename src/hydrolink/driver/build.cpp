@@ -54,11 +54,13 @@ sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::Any
 std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Collision> &shapes,
                             double radius) {
   std::vector<bool> remove(p.size(), false);
+  std::vector<boundary::ShapeDistance> distance;
+  for (const scene::Collision &c : shapes) distance.emplace_back(c.shape);
   std::size_t count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Eigen::Vector3d x = p.x[i].cast<double>();
-    for (const scene::Collision &c : shapes)
-      if (boundary::signed_distance(c.shape, c.pose.inverse() * x) < 0.5 * radius) {
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+      if (distance[k](shapes[k].pose.inverse() * x, 0.5 * radius) < 0.5 * radius) {
         remove[i] = true;
         ++count;
         break;

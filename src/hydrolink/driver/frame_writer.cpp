@@ -1,15 +1,33 @@
 #include "hydrolink/driver/frame_writer.hpp"
 
+#include "hydrolink/boundary/shape_mesh.hpp"
 #include "hydrolink/io/vtk.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace hydrolink::driver {
 namespace {
 
 std::filesystem::path prepared(const std::filesystem::path &out) {
   std::filesystem::create_directories(out / "fluid");
+  std::filesystem::create_directories(out / "bodies");
   return out;
+}
+
+// Triangles a few per particle diameter: enough to see the shapes, small next to the fluid.
+scene::TriangleMesh surface_of(const scene::Shape &shape, const scene::WorldConfig &config) {
+  const double edge = 4.0 * config.solver.particle_radius;
+  if (const auto *plane = std::get_if<scene::Plane>(&shape)) {
+    // Planes are infinite: drawn as a square reaching well past the fluid.
+    double reach = 0.0;
+    for (const scene::FluidPhase &f : config.fluids)
+      for (const scene::Block &b : f.blocks)
+        reach = std::max({reach, b.min.cwiseAbs().maxCoeff(), b.max.cwiseAbs().maxCoeff()});
+    return boundary::triangulate_plane(*plane, 2.0 * reach);
+  }
+  return boundary::triangulate(shape, edge);
 }
 
 }  // namespace
@@ -17,6 +35,23 @@ std::filesystem::path prepared(const std::filesystem::path &out) {
 FrameWriter::FrameWriter(const std::filesystem::path &out, const World &world)
     : out_(prepared(out)), index_(out_ / "frames.csv"), impulse_(world.config.links.size()) {
   if (world.rigid) bodies_.emplace(out_ / "bodies.csv");
+  for (const scene::Collision &c : world.config.static_collisions)
+    surfaces_.push_back({surface_of(c.shape, world.config), c.pose, -1});
+  for (std::size_t k = 0; k < world.config.links.size(); ++k)
+    for (const scene::Collision &c : world.config.links[k].collisions)
+      surfaces_.push_back({surface_of(c.shape, world.config), c.pose, static_cast<int>(k)});
+}
+
+std::string FrameWriter::write_surfaces(int frame, double time) const {
+  if (surfaces_.empty()) return "";
+  std::vector<io::SurfacePart> parts;
+  for (const Surface &s : surfaces_) {
+    const scene::Pose pose = s.link < 0 ? s.pose : states_[s.link].pose * s.pose;
+    parts.push_back({&s.mesh, pose, s.link + 1});
+  }
+  const std::string file = fmt::format("bodies/bodies_{:06d}.vtk", frame);
+  io::write_bodies_vtk(out_ / file, parts, time);
+  return file;
 }
 
 void FrameWriter::add_exchange(const World &world, double dt) {
@@ -31,9 +66,9 @@ void FrameWriter::write(const World &world, int frame) {
   const double time = world.fluid.time();
   const std::string file = fmt::format("fluid/fluid_{:06d}.vtk", frame);
   io::write_fluid_vtk(out_ / file, world.fluid.particles(), time);
-  index_.add(frame, time, file);
+  if (world.rigid) world.rigid->read_links(states_);
+  index_.add(frame, time, file, write_surfaces(frame, time));
   if (bodies_) {
-    world.rigid->read_links(states_);
     std::vector<rigid::Wrench> mean(impulse_.size());
     if (interval_ > 0.0)
       for (std::size_t k = 0; k < mean.size(); ++k)

@@ -1,9 +1,12 @@
-// The per-frame outputs of a run: fluid/fluid_NNNNNN.vtk, frames.csv and, when models move,
-// bodies.csv with the fluid wrench of each link averaged over the frame interval.
+// The per-frame outputs of a run: fluid/fluid_NNNNNN.vtk, bodies/bodies_NNNNNN.vtk (the
+// collision surfaces of every model where they are at that time; cell data `body`: 0 for
+// static models, k + 1 for moving link k), frames.csv and, when models move, bodies.csv with
+// the fluid wrench of each link averaged over the frame interval.
 #pragma once
 
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/io/bodies_csv.hpp"
+#include "hydrolink/io/bodies_vtk.hpp"
 #include "hydrolink/io/frames_csv.hpp"
 
 #include <filesystem>
@@ -21,12 +24,20 @@ class FrameWriter {
   void write(const World &world, int frame);
 
  private:
+  struct Surface {
+    scene::TriangleMesh mesh;
+    scene::Pose pose;  // in the world (static) or in its link's frame
+    int link;          // -1: static
+  };
+  std::string write_surfaces(int frame, double time) const;
+
   std::filesystem::path out_;
   io::FrameIndex index_;
   std::optional<io::BodyTable> bodies_;
   std::vector<rigid::Wrench> impulse_;  // sum of wrench * dt since the last frame
   double interval_ = 0.0;
   std::vector<rigid::LinkState> states_;
+  std::vector<Surface> surfaces_;
 };
 
 }  // namespace hydrolink::driver

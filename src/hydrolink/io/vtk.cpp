@@ -1,27 +1,15 @@
 #include "hydrolink/io/vtk.hpp"
 
 #include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/big_endian.hpp"
 
 #include <fmt/format.h>
 
-#include <bit>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace hydrolink::io {
 namespace {
-
-// Legacy VTK binary data is big-endian.
-template <class T>
-void put_big_endian(std::vector<char> &buf, T value) {
-  static_assert(sizeof(T) == 4);
-  std::uint32_t u;
-  std::memcpy(&u, &value, 4);
-  if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
-  const char *c = reinterpret_cast<const char *>(&u);
-  buf.insert(buf.end(), c, c + 4);
-}
 
 void put_text(std::vector<char> &buf, const std::string &s) {
   buf.insert(buf.end(), s.begin(), s.end());

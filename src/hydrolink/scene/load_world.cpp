@@ -1,6 +1,7 @@
 #include "hydrolink/scene/load_world.hpp"
 
 #include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/scene/mesh_file.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 
 #include <sdf/Box.hh>
@@ -19,6 +20,7 @@
 #include <sdf/Physics.hh>
 #include <sdf/Plane.hh>
 #include <sdf/Root.hh>
+#include <sdf/SDFImpl.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/World.hh>
 
@@ -259,12 +261,6 @@ class SceneReader {
     const std::string what =
         "collision '" + collision.Name() + "' of link '" + link + "' in model '" + model + "'";
     const sdf::Geometry &geom = *collision.Geom();
-    if (geom.Type() == sdf::GeometryType::MESH) {
-      fail_at(geom.MeshShape()->Element(), file_,
-              "mesh '" + geom.MeshShape()->Uri() + "' of " + what +
-                  ": meshes are not supported yet (use box, sphere, cylinder, capsule, ellipsoid "
-                  "or plane)");
-    }
 
     Collision out;
     out.model = model;
@@ -321,6 +317,9 @@ class SceneReader {
         out.shape = Plane{normal.normalized()};
         break;
       }
+      case sdf::GeometryType::MESH:
+        out.shape = read_mesh(*geom.MeshShape(), what);
+        break;
       case sdf::GeometryType::HEIGHTMAP:
         fail_at(geom.HeightmapShape()->Element(), file_,
                 what + ": heightmap collisions are not supported");
@@ -338,6 +337,35 @@ class SceneReader {
       }
     }
     return out;
+  }
+
+  Mesh read_mesh(const sdf::Mesh &mesh, const std::string &what) {
+    const std::string uri = mesh.Uri();
+    const auto fail = [&](const std::string &why) {
+      fail_at(mesh.Element(), file_, "mesh '" + uri + "' of " + what + ": " + why);
+    };
+    if (!mesh.Submesh().empty()) fail("<submesh> is not supported: the whole file is used");
+    Mesh out;
+    out.file = resolve_uri(uri, mesh.FilePath().empty() ? file_ : mesh.FilePath());
+    if (out.file.empty()) fail("no such file (model:// URIs are looked up in SDF_PATH)");
+    out.scale = to_eigen(mesh.Scale());
+    try {
+      out.surface = read_mesh_file(out.file, out.scale);
+    } catch (const InputError &e) {
+      fail(e.what());
+    }
+    return out;
+  }
+
+  // file:// and plain paths relative to the SDF file that names them; model:// through
+  // sdformat's URI paths (SDF_PATH). Empty when not found.
+  static std::string resolve_uri(const std::string &uri, const std::string &sdf_file) {
+    namespace fs = std::filesystem;
+    if (uri.starts_with("model://")) return sdf::findFile(uri, false, true);
+    const std::string path = uri.starts_with("file://") ? uri.substr(7) : uri;
+    const fs::path p = fs::path(path).is_absolute() ? fs::path(path)
+                                                    : fs::path(sdf_file).parent_path() / path;
+    return fs::exists(p) ? p.lexically_normal().string() : std::string();
   }
 
   const std::string &file_;

@@ -43,7 +43,12 @@ struct TriangleMesh {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
 };
-using Shape = std::variant<Box, Sphere, Cylinder, Capsule, Ellipsoid, Plane>;
+struct Mesh {
+  std::string file;  // absolute path
+  Vec3 scale = Vec3::Ones();
+  std::shared_ptr<const TriangleMesh> surface;  // scaled, in the collision frame
+};
+using Shape = std::variant<Box, Sphere, Cylinder, Capsule, Ellipsoid, Plane, Mesh>;
 
 struct Collision {
   std::string model, link, name;

@@ -1,6 +1,7 @@
 #include "hydrolink/rigid/gz/gz_world.hpp"
 
 #include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/scene/mesh_file.hpp"
 
 #include <fmt/format.h>
 #include <ignition/physics/FeatureList.hh>
@@ -9,7 +10,11 @@
 #include <ignition/physics/GetEntities.hh>
 #include <ignition/physics/Link.hh>
 #include <ignition/physics/RequestEngine.hh>
+#include <ignition/common/Console.hh>
+#include <ignition/common/Mesh.hh>
+#include <ignition/common/SubMesh.hh>
 #include <ignition/physics/config.hh>
+#include <ignition/physics/mesh/MeshShape.hh>
 #include <ignition/physics/sdf/ConstructWorld.hh>
 #include <ignition/plugin/Loader.hh>
 #include <sdf/Root.hh>
@@ -26,13 +31,29 @@ namespace gzp = ignition::physics;
 using Features =
     gzp::FeatureList<gzp::sdf::ConstructSdfWorld, gzp::ForwardStep, gzp::GetModelFromWorld,
                      gzp::GetLinkFromModel, gzp::LinkFrameSemantics,
-                     gzp::AddLinkExternalForceTorque>;
+                     gzp::AddLinkExternalForceTorque, gzp::mesh::AttachMeshShapeFeature>;
 using Engine = gzp::Engine3dPtr<Features>;
 using World = gzp::World3dPtr<Features>;
 using Link = gzp::Link3dPtr<Features>;
 
 constexpr const char *kPluginFile = "libignition-physics5-dartsim-plugin.so";
 constexpr const char *kPluginName = "ignition::physics::dartsim::Plugin";
+
+// DART's mesh shape reads a normal for every vertex (meshes without them, such as OBJ files
+// without `vn`, crash it): a copy whose submeshes all have recalculated normals.
+std::unique_ptr<ignition::common::Mesh> with_normals(const ignition::common::Mesh &mesh) {
+  auto out = std::make_unique<ignition::common::Mesh>();
+  out->SetName(mesh.Name());
+  for (unsigned int k = 0; k < mesh.SubMeshCount(); ++k) {
+    ignition::common::SubMesh sub(*mesh.SubMeshByIndex(k).lock());
+    if (sub.NormalCount() != sub.VertexCount()) {
+      while (sub.NormalCount() < sub.VertexCount()) sub.AddNormal(0, 0, 0);
+      sub.RecalculateNormals();
+    }
+    out->AddSubMesh(sub);
+  }
+  return out;
+}
 
 class GzWorld final : public RigidWorld {
  public:
@@ -93,7 +114,13 @@ class GzWorld final : public RigidWorld {
     const sdf::Errors errors = root_.Load(config.file);
     if (!errors.empty() || root_.WorldCount() != 1)
       throw scene::InputError(config.file + ": the rigid-body engine could not load the world");
-    world_ = engine_->ConstructWorld(*root_.WorldByIndex(0));
+    {
+      // dartsim logs an error for every mesh collision it skips; they are attached below.
+      const int verbosity = ignition::common::Console::Verbosity();
+      ignition::common::Console::SetVerbosity(0);
+      world_ = engine_->ConstructWorld(*root_.WorldByIndex(0));
+      ignition::common::Console::SetVerbosity(verbosity);
+    }
     if (!world_) throw scene::InputError(config.file + ": dartsim could not build the world");
     for (const scene::Link &l : config.links) {
       auto model = world_->GetModel(l.model);
@@ -103,12 +130,33 @@ class GzWorld final : public RigidWorld {
                                             l.location, l.name, l.model));
       links_.push_back(link);
       com_.push_back(l.center_of_mass);
+      for (const scene::Collision &c : l.collisions) attach_mesh(link, c, c.pose);
     }
+    for (const scene::Collision &c : config.static_collisions) {
+      if (!std::holds_alternative<scene::Mesh>(c.shape)) continue;
+      auto model = world_->GetModel(c.model);
+      Link link = model ? model->GetLink(c.link) : nullptr;
+      if (!link)
+        throw scene::InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
+                                            c.location, c.link, c.model));
+      attach_mesh(link, c, link->FrameDataRelativeToWorld().pose.inverse() * c.pose);
+    }
+  }
+
+  // dartsim builds every collision from SDF but meshes; those are attached here.
+  void attach_mesh(const Link &link, const scene::Collision &c, const Eigen::Isometry3d &pose) {
+    const auto *mesh = std::get_if<scene::Mesh>(&c.shape);
+    if (!mesh) return;
+    meshes_.push_back(with_normals(scene::load_common_mesh(mesh->file)));
+    if (!link->AttachMeshShape(c.name, *meshes_.back(), pose, mesh->scale))
+      throw scene::InputError(fmt::format("{}: dartsim could not attach mesh {}", c.location,
+                                          mesh->file));
   }
 
   double step_;
   double time_ = 0.0;
   ignition::plugin::Loader loader_;
+  std::vector<std::unique_ptr<ignition::common::Mesh>> meshes_;  // outlive the world using them
   sdf::Root root_;
   Engine engine_;
   World world_;

@@ -1,0 +1,31 @@
+// Reading mesh collision shapes (STL, OBJ, COLLADA) with ign-common's MeshManager, the loader
+// gz-physics also uses, into the closed, outward-facing TriangleMesh the fluid boundary needs:
+// submeshes merged, SDF's <scale> applied, duplicate vertices welded, the surface checked.
+#pragma once
+
+#include "hydrolink/scene/world_config.hpp"
+
+#include <memory>
+#include <string>
+
+namespace ignition::common {
+class Mesh;
+}
+
+namespace hydrolink::scene {
+
+// The file as ign-common loaded it: unscaled, owned by the process-wide MeshManager, which
+// caches it by absolute path until the process ends (the rigid engine hands this object to
+// DART). `path` is a plain file path; URIs are resolved by the caller. Throws InputError
+// ("PATH: reason") for a missing file, an extension ign-common does not read (it reads .stl,
+// .obj and .dae) or a file it fails to parse.
+const ignition::common::Mesh &load_common_mesh(const std::string &path);
+
+// The file's triangles, every submesh merged, each vertex scaled per axis (SDF <scale>), with
+// vertices at identical coordinates welded into one. Throws InputError ("PATH: reason") as
+// load_common_mesh() does, and when the mesh has no triangles or does not enclose a volume:
+// an edge not shared by exactly two triangles, triangles oriented inconsistently or a zero
+// volume. A mesh that faces inward throughout (as after a negative scale) is turned outward.
+std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string &path, const Vec3 &scale);
+
+}  // namespace hydrolink::scene
