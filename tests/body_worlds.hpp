@@ -60,8 +60,7 @@ inline std::string sphere_model(const std::string &name, const std::string &pose
 
 inline std::string tank_world(const TankSpec &t, const std::string &models) {
   const double s = t.side, h = t.height, w = 0.05;
-  auto wall = [&](const char *name, double x, double y, double z, double sx, double sy,
-                  double sz) {
+  auto wall = [&](const char *name, double x, double y, double z, double sx, double sy, double sz) {
     return fmt::format(
         "        <collision name=\"{}\"><pose>{:.6g} {:.6g} {:.6g} 0 0 0</pose><geometry><box>"
         "<size>{:.6g} {:.6g} {:.6g}</size></box></geometry></collision>\n",

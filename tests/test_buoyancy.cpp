@@ -67,10 +67,10 @@ TEST(Buoyancy, BoxesFloatAtTheirDraft) {
 TEST(Buoyancy, SphereFloatsHalfImmersed) {
   const double radius = 0.03, diameter = 2 * radius;
   auto world = driver::build_world(testing::load_text_world(
-      testing::tank_world(kTank, testing::sphere_model("ball",
-                                                       fmt::format("0.1 0.1 {} 0 0 0",
-                                                                   kTank.depth + 0.5 * radius),
-                                                       radius, 500.0)),
+      testing::tank_world(
+          kTank,
+          testing::sphere_model("ball", fmt::format("0.1 0.1 {} 0 0 0", kTank.depth + 0.5 * radius),
+                                radius, 500.0)),
       "floating_sphere"));
   // Free surface L with a cap of height c = L - (z - R) under water:
   // side^2 L = V_fluid + pi c^2 (3 R - c) / 3, solved by fixed-point iteration.
@@ -94,16 +94,15 @@ TEST(Buoyancy, SphereFloatsHalfImmersed) {
 TEST(Buoyancy, HeavyBoxSinksToTheFloor) {
   const Eigen::Vector3d size(0.1, 0.1, 0.05);
   auto world = driver::build_world(testing::load_text_world(
-      testing::tank_world(kTank, testing::box_model("box",
-                                                    fmt::format("0.1 0.1 {} 0 0 0",
-                                                                kTank.depth + size.z() / 2),
-                                                    size, 1500.0)),
+      testing::tank_world(
+          kTank,
+          testing::box_model("box", fmt::format("0.1 0.1 {} 0 0 0", kTank.depth + size.z() / 2),
+                             size, 1500.0)),
       "sinking_box"));
   const double bottom = mean_after(*world, 1.5, 2.0, [&](const driver::World &, const auto &s) {
     return s.center_of_mass.z() - size.z() / 2;
   });
-  std::printf("  box of 1500 kg/m^3: bottom %.2f mm above the floor after 1.5-2 s\n",
-              1e3 * bottom);
+  std::printf("  box of 1500 kg/m^3: bottom %.2f mm above the floor after 1.5-2 s\n", 1e3 * bottom);
   // At most one particle layer stays trapped under the flat bottom: the resolution limit.
   EXPECT_LT(std::abs(bottom), 2.0 * kTank.radius);
 }
@@ -118,8 +117,8 @@ TEST(Buoyancy, HeldSphereFeelsTheWeightOfTheWaterItDisplaces) {
       "      <joint name=\"hold\" type=\"fixed\"><parent>world</parent><child>link</child>"
       "</joint>\n";
   auto world = driver::build_world(testing::load_text_world(
-      testing::tank_world(tank, testing::sphere_model("ball", "0.1 0.1 0.06 0 0 0", radius, 2000.0,
-                                                      hold)),
+      testing::tank_world(
+          tank, testing::sphere_model("ball", "0.1 0.1 0.06 0 0 0", radius, 2000.0, hold)),
       "held_sphere"));
   const double expected = kRho * kG * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
   const double lift = mean_after(*world, 0.5, 2.0, [](const driver::World &w, const auto &) {

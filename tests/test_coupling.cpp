@@ -1,0 +1,124 @@
+// The exchange between fluid and rigid bodies: Newton's third law holds to round-off, a body
+// placed overlapping the fluid at t = 0 does not blow it up, and in the dam break with a
+// floating box the box is carried downstream, bounces off the far wall and no fluid particle
+// ever enters it.
+#include "body_worlds.hpp"
+
+#include "hydrolink/boundary/sampling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace hydrolink {
+namespace {
+
+using testing::TankSpec;
+
+Eigen::Vector3d fluid_momentum(const driver::World &w) {
+  const auto &p = w.fluid.particles();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) sum += double(p.mass[i]) * p.v[i].cast<double>();
+  return sum;
+}
+
+double fluid_mass(const driver::World &w) {
+  double m = 0.0;
+  for (float mi : w.fluid.particles().mass) m += mi;
+  return m;
+}
+
+// A box dropped into the tank from above the water: walls and body push the fluid hard.
+TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
+  const TankSpec tank;
+  auto world = driver::build_world(testing::load_text_world(
+      testing::tank_world(
+          tank, testing::box_model("box", "0.1 0.1 0.12 0.3 0.2 0", {0.1, 0.1, 0.05}, 600.0)),
+      "newton"));
+  const double mass = fluid_mass(*world);
+  Eigen::Vector3d before = fluid_momentum(*world);
+  double worst = 0.0, typical = 0.0;
+  long steps = 0;
+  testing::run_in_memory(*world, 0.4, [&](const driver::World &w, const sph::StepStats &s) {
+    const Eigen::Vector3d after = fluid_momentum(w);
+    Eigen::Vector3d expected = mass * s.dt * w.config.gravity;
+    double scale = expected.norm();
+    for (const sph::BoundaryImpulse &j : w.fluid.boundary_impulses()) {
+      expected -= j.linear;  // the owner's impulse, reversed
+      scale += j.linear.norm();
+    }
+    worst = std::max(worst, (after - before - expected).norm() / scale);
+    typical += scale;
+    ++steps;
+    before = after;
+  });
+  std::printf(
+      "  %ld steps: largest |dP - M g dt - sum J| / (|M g dt| + sum |J|) = %.2e; mean "
+      "impulse scale %.3e N s\n",
+      steps, worst, typical / steps);
+  // Every velocity change is a float sum of ~50 terms per particle over a few thousand particles:
+  // round-off of order 1e-6 of the impulses exchanged, far below any physical effect.
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST(Coupling, BodyOverlappingTheFluidAtStartDoesNotExplode) {
+  const TankSpec tank;
+  // Half of the box inside the water block, as if dropped in without care.
+  auto world = driver::build_world(testing::load_text_world(
+      testing::tank_world(tank,
+                          testing::box_model("box", "0.1 0.1 0.07 0 0 0", {0.1, 0.1, 0.05}, 500.0)),
+      "overlap"));
+  std::printf("  %zu fluid particles removed where the box overlapped them\n",
+              world->removed_by_links);
+  EXPECT_GT(world->removed_by_links, 0u);
+  float fastest = 0.0f;
+  double body = 0.0;
+  testing::run_in_memory(*world, 0.5, [&](const driver::World &w, const sph::StepStats &) {
+    for (const auto &v : w.fluid.particles().v) fastest = std::max(fastest, v.norm());
+    body = std::max(body, testing::link_state(w, 0).linear_velocity.norm());
+  });
+  // Nothing here falls farther than the tank is deep: free-fall speed over 0.2 m is 2 m/s.
+  const double bound = std::sqrt(2.0 * 9.81 * tank.height);
+  std::printf("  fastest fluid particle %.3f m/s, body %.3f m/s (bound %.2f m/s)\n", fastest, body,
+              bound);
+  EXPECT_LT(fastest, bound);
+  EXPECT_LT(body, bound);
+}
+
+TEST(Coupling, DamBreakCarriesTheBoxIntoTheWallAndBack) {
+  auto world = driver::build_world(testing::load_text_world(
+      [] {
+        std::ifstream in(std::string(HYDROLINK_SOURCE_DIR) + "/worlds/dam_break_box.sdf");
+        return std::string(std::istreambuf_iterator<char>(in), {});
+      }(),
+      "dam_break_box"));
+  const scene::Collision &hull = world->config.links.at(0).collisions.at(0);
+  const boundary::ShapeDistance distance(hull.shape);
+  double fastest_forward = 0.0, first_backward = -1.0, reached = 0.0, deepest = 0.0;
+  testing::run_in_memory(*world, 1.5, [&](const driver::World &w, const sph::StepStats &) {
+    const rigid::LinkState s = testing::link_state(w, 0);
+    const double vx = s.linear_velocity.x(), t = w.fluid.time();
+    fastest_forward = std::max(fastest_forward, vx);
+    reached = std::max(reached, s.center_of_mass.x());
+    if (first_backward < 0.0 && fastest_forward > 0.5 && vx < -0.1) first_backward = t;
+    const Eigen::Isometry3d to_hull = (s.pose * hull.pose).inverse();
+    for (const auto &x : w.fluid.particles().x)
+      deepest = std::max(deepest, -distance(to_hull * x.cast<double>(), 0.0));
+  });
+  std::printf(
+      "  box: fastest +x speed %.2f m/s, reached x = %.3f m (wall at 1.6 m), moving back "
+      "from t = %.2f s; deepest fluid centre %.2f mm inside its surface, boundary layer at "
+      "%.2f mm\n",
+      fastest_forward, reached, first_backward, 1e3 * deepest,
+      1e3 * world->boundary.walls().offset());
+  EXPECT_GT(fastest_forward, 0.5);        // carried by the surge
+  EXPECT_GT(reached, 1.6 - 0.08 - 0.05);  // its half-width from the wall, within a few particles
+  EXPECT_GT(first_backward, 0.0);         // and pushed back after the hit
+  // Inside means behind the box's boundary layer, which sits wall_offset below its surface: a
+  // centre between the two is a particle pressed against the box (at rest, centres stay a
+  // radius outside the surface).
+  EXPECT_LT(deepest, world->boundary.walls().offset());
+}
+
+}  // namespace
+}  // namespace hydrolink
