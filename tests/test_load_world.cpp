@@ -299,7 +299,7 @@ TEST_F(LoadWorld, ReadsTheLinksAndJointsOfMovingModels) {
   EXPECT_TRUE(base.pose.translation().isApprox(Vec3(1, 0, 2)));
   ASSERT_EQ(base.collisions.size(), 1u);
   EXPECT_TRUE(base.collisions[0].pose.translation().isApprox(Vec3::Zero()));  // link frame
-  EXPECT_DOUBLE_EQ(c.links[1].mass, 1.0);  // sdformat's default
+  EXPECT_DOUBLE_EQ(c.links[1].mass, 1.0);                                     // sdformat's default
   ASSERT_EQ(c.joints.size(), 1u);
   EXPECT_EQ(c.joints[0].name, "hinge");
   EXPECT_EQ(c.joints[0].type, "revolute");
@@ -499,7 +499,28 @@ TEST_F(LoadWorld, MeshCollision) {
   const std::string message = error_of(text);
   EXPECT_NE(message.find("collision 'inside'"), std::string::npos) << message;
   EXPECT_NE(message.find("link 'walls'"), std::string::npos) << message;
-  EXPECT_NE(message.find("not supported yet"), std::string::npos) << message;
+  EXPECT_NE(message.find("not found"), std::string::npos) << message;
+}
+
+TEST_F(LoadWorld, MeshRelativeToTheWorldFileWithScale) {
+  fs::copy_file(fs::path(HYDROLINK_SOURCE_DIR) / "tests" / "meshes" / "cube.stl",
+                dir_ / "cube.stl");
+  const std::string text =
+      world(kRadius + kFluid,
+            static_model("tank", "      <link name=\"walls\">\n" +
+                                     collision("block",
+                                               "<mesh><uri>cube.stl</uri><scale>2 3 0.5</scale>"
+                                               "</mesh>") +
+                                     "      </link>\n"));
+  const WorldConfig c = load_world(write(text));
+  ASSERT_EQ(c.static_collisions.size(), 1u);
+  const auto *mesh = std::get_if<Mesh>(&c.static_collisions[0].shape);
+  ASSERT_NE(mesh, nullptr);
+  EXPECT_EQ(mesh->file, (dir_ / "cube.stl").string());
+  EXPECT_TRUE(mesh->scale.isApprox(Vec3(2, 3, 0.5)));
+  Eigen::AlignedBox3d box;
+  for (const Vec3 &v : mesh->surface->vertices) box.extend(v);
+  EXPECT_TRUE(box.sizes().isApprox(Vec3(2, 3, 0.5))) << box.sizes().transpose();
 }
 
 TEST_F(LoadWorld, MeshCollisionInNonStaticModel) {
@@ -609,7 +630,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
       }
     }
   }
-  EXPECT_EQ(count, 17);
+  EXPECT_EQ(count, 20);
   // And the list covers the folder.
   int files = 0;
   for (const auto &f : fs::directory_iterator(dir)) files += f.path().extension() == ".sdf";

@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -102,6 +103,19 @@ std::string message_of(const sdf::Error &e) {
   return message;
 }
 
+// Line of the first <tag ... name="NAME"> in the file, for errors sdformat reports without one.
+std::optional<int> line_of_named(const std::string &file, const std::string &tag,
+                                 const std::string &name) {
+  std::ifstream in(file);
+  const std::regex element(
+      "<" + tag + "\\b[^>]*\\bname\\s*=\\s*[\"']" +
+      std::regex_replace(name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "[\"']");
+  int n = 0;
+  for (std::string line; std::getline(in, line);)
+    if (++n, std::regex_search(line, element)) return n;
+  return std::nullopt;
+}
+
 // sdformat also returns an error for every element enclosing a failed one ("Error reading
 // element <world>"); those add nothing, so only the innermost located errors are reported.
 [[noreturn]] void throw_sdf_errors(const sdf::Errors &errors,
@@ -135,8 +149,15 @@ std::string message_of(const sdf::Error &e) {
       line = std::stoi(m[1]);
     }
     const std::string message = details.empty() ? message_of(errors.front()) : details;
-    throw InputError(
-        error_text(file_of(errors.front()), line, element_of(errors.front()), lead + message));
+    std::string element = element_of(errors.front());
+    // Frame graph errors (e.g. a joint to a link that does not exist) come with neither line
+    // nor path, but name the joint.
+    static const std::regex joint_name(R"(joint with name\[([^\]]+)\])");
+    if (!line && std::regex_search(message, m, joint_name)) {
+      line = line_of_named(file_of(errors.front()), "joint", m[1]);
+      if (line) element = "joint";
+    }
+    throw InputError(error_text(file_of(errors.front()), line, element, lead + message));
   }
   std::string text;
   bool details_used = false;
@@ -243,16 +264,15 @@ class SceneReader {
 
   void read_joint(const sdf::Joint &joint, const std::string &model) {
     static const std::map<sdf::JointType, std::string> names{
-        {sdf::JointType::BALL, "ball"},         {sdf::JointType::CONTINUOUS, "continuous"},
-        {sdf::JointType::FIXED, "fixed"},       {sdf::JointType::GEARBOX, "gearbox"},
+        {sdf::JointType::BALL, "ball"},           {sdf::JointType::CONTINUOUS, "continuous"},
+        {sdf::JointType::FIXED, "fixed"},         {sdf::JointType::GEARBOX, "gearbox"},
         {sdf::JointType::PRISMATIC, "prismatic"}, {sdf::JointType::REVOLUTE, "revolute"},
         {sdf::JointType::REVOLUTE2, "revolute2"}, {sdf::JointType::SCREW, "screw"},
         {sdf::JointType::UNIVERSAL, "universal"}};
     const auto type = names.find(joint.Type());
-    config_.joints.push_back(Joint{model, joint.Name(),
-                                   type == names.end() ? "invalid" : type->second,
-                                   joint.ParentLinkName(), joint.ChildLinkName(),
-                                   where(joint.Element(), file_)});
+    config_.joints.push_back(
+        Joint{model, joint.Name(), type == names.end() ? "invalid" : type->second,
+              joint.ParentLinkName(), joint.ChildLinkName(), where(joint.Element(), file_)});
   }
 
   // The collision with its pose relative to its link.
@@ -347,7 +367,9 @@ class SceneReader {
     if (!mesh.Submesh().empty()) fail("<submesh> is not supported: the whole file is used");
     Mesh out;
     out.file = resolve_uri(uri, mesh.FilePath().empty() ? file_ : mesh.FilePath());
-    if (out.file.empty()) fail("no such file (model:// URIs are looked up in SDF_PATH)");
+    if (out.file.empty())
+      fail(uri.starts_with("model://") ? "not found (model:// URIs are looked up in SDF_PATH)"
+                                       : "no such file");
     out.scale = to_eigen(mesh.Scale());
     try {
       out.surface = read_mesh_file(out.file, out.scale);
@@ -361,10 +383,10 @@ class SceneReader {
   // sdformat's URI paths (SDF_PATH). Empty when not found.
   static std::string resolve_uri(const std::string &uri, const std::string &sdf_file) {
     namespace fs = std::filesystem;
-    if (uri.starts_with("model://")) return sdf::findFile(uri, false, true);
+    if (uri.starts_with("model://")) return sdf::findFile(uri, false, false);
     const std::string path = uri.starts_with("file://") ? uri.substr(7) : uri;
-    const fs::path p = fs::path(path).is_absolute() ? fs::path(path)
-                                                    : fs::path(sdf_file).parent_path() / path;
+    const fs::path p =
+        fs::path(path).is_absolute() ? fs::path(path) : fs::path(sdf_file).parent_path() / path;
     return fs::exists(p) ? p.lexically_normal().string() : std::string();
   }
 
