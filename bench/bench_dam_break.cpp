@@ -40,6 +40,9 @@ int main(int argc, char **argv) {
                1e3 * t.wall_time / steps);
     fmt::print("particle-steps per second  {:.3f} M\n", n * steps / t.wall_time / 1e6);
     fmt::print("simulated s per wall s     {:.4f}\n", t.sim_time / t.wall_time);
+    fmt::print("coupling                   {:.2f} s, {:.1f} % of the wall time ({} moving links)\n",
+               world->exchange.coupling_seconds,
+               100.0 * world->exchange.coupling_seconds / t.wall_time, config.links.size());
     fmt::print("density iterations         {:.2f} per step\n", t.density_iterations / steps);
     fmt::print("divergence iterations      {:.2f} per step\n", t.divergence_iterations / steps);
     fmt::print("mean density error         {:.4f} %\n", 100.0 * t.density_error_sum / steps);

@@ -87,8 +87,13 @@ set_tests_properties(cli.diverge PROPERTIES TIMEOUT 60)
 add_test(NAME cli.determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf 0.05)
 set_tests_properties(cli.determinism PROPERTIES LABELS unit TIMEOUT 600)
+add_test(NAME cli.determinism_moving_body
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
+                 ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 0.2)
+set_tests_properties(cli.determinism_moving_body PROPERTIES LABELS unit TIMEOUT 600)
 
 # Both run the simulation with several threads. With OpenMP's default (spinning) wait policy,
 # threads that wait at a barrier spin; when ctest -j runs other tests on the same cores, a run
 # can then take 20 times longer. Passive waiting changes no result, only the time.
-set_tests_properties(cli.diverge cli.determinism PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+set_tests_properties(cli.diverge cli.determinism cli.determinism_moving_body
+                     PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)

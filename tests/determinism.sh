@@ -5,7 +5,8 @@
 #   determinism.sh HYDROLINK WORLD [UNTIL]
 #
 # Runs WORLD twice with --threads 2 and once with --threads 1, each into its own temporary
-# directory, and compares frames.csv and every file under fluid/ byte for byte (cmp).
+# directory, and compares frames.csv, bodies.csv (when there are moving models) and every file
+# under fluid/ and bodies/ byte for byte (cmp).
 # summary.json is not compared: it holds wall-clock times.
 set -euo pipefail
 
@@ -34,8 +35,14 @@ run() {  # run NAME THREADS
   fi
 }
 
-# Lists frames.csv and the files under fluid/ of run $1, relative to its directory.
-outputs() { (cd "$work/$1" && { echo frames.csv; find fluid -type f | LC_ALL=C sort; }); }
+# Lists the compared files of run $1, relative to its directory.
+outputs() {
+  (cd "$work/$1" && {
+    echo frames.csv
+    if [[ -f bodies.csv ]]; then echo bodies.csv; fi
+    find fluid bodies -type f | LC_ALL=C sort
+  })
+}
 
 failures=0
 compare() {  # compare A B WHAT

@@ -173,8 +173,6 @@ double ShapeDistance::operator()(const Vec3 &p, double max_distance) const {
       *shape_);
 }
 
-double signed_distance(const scene::Shape &shape, const Vec3 &p) {
-  return ShapeDistance(shape)(p);
-}
+double signed_distance(const scene::Shape &shape, const Vec3 &p) { return ShapeDistance(shape)(p); }
 
 }  // namespace hydrolink::boundary

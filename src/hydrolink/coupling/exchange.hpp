@@ -15,6 +15,9 @@ namespace hydrolink::coupling {
 struct ExchangeState {
   std::vector<rigid::LinkState> links;  // at the start of the exchange
   std::vector<rigid::Wrench> wrenches;  // the fluid's, applied over the exchange
+  // Wall-clock seconds spent outside the fluid step, over all exchanges: reading link states,
+  // placing their boundary particles, wrenches, rigid sub-steps.
+  double coupling_seconds = 0.0;
 };
 
 // rigid may be null when the world has no moving link. Throws sph::DivergenceError.

@@ -149,13 +149,14 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel));
   std::unique_ptr<rigid::RigidWorld> rigid;
   if (!config.links.empty()) rigid = rigid::make_gz_world(config);
-  auto world = std::unique_ptr<World>(new World{config,
-                                          std::move(boundary),
-                                          sph::Simulation(std::move(model), std::move(particles)),
-                                          std::move(rigid),
-                                          {},
-                                          removed_by_walls,
-                                          removed_by_links});
+  auto world =
+      std::unique_ptr<World>(new World{config,
+                                       std::move(boundary),
+                                       sph::Simulation(std::move(model), std::move(particles)),
+                                       std::move(rigid),
+                                       {},
+                                       removed_by_walls,
+                                       removed_by_links});
   // Boundaries in place before the first step, for `info` and the first frame.
   if (world->rigid) world->rigid->read_links(world->exchange.links);
   world->boundary.update(world->exchange.links, world->fluid.particles().x);

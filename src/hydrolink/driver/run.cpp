@@ -1,7 +1,7 @@
 #include "hydrolink/driver/run.hpp"
 
-#include "hydrolink/driver/progress.hpp"
 #include "hydrolink/driver/frame_writer.hpp"
+#include "hydrolink/driver/progress.hpp"
 #include "hydrolink/io/atomic_file.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
@@ -44,6 +44,9 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["sim_time_s"] = t.sim_time;
   j["wall_time_s"] = t.wall_time;
   j["output_time_s"] = t.output_time;
+  // Part of wall_time_s: moving boundaries, link wrenches and rigid sub-steps.
+  j["coupling_time_s"] = world.exchange.coupling_seconds;
+  j["moving_links"] = world.config.links.size();
   j["real_time_factor"] = t.wall_time > 0.0 ? t.sim_time / t.wall_time : 0.0;
   j["particle_steps_per_second"] =
       t.wall_time > 0.0 ? double(n) * double(t.steps) / t.wall_time : 0.0;

@@ -22,8 +22,8 @@ void BodyTable::add(double time, std::span<const scene::Link> links,
     out_ << fmt::format(
         "{:.9g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
         "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
-        time, links[k].model, links[k].name, c.x(), c.y(), c.z(), q.w(), q.x(), q.y(), q.z(),
-        v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), f.x(), f.y(), f.z(), t.x(), t.y(), t.z());
+        time, links[k].model, links[k].name, c.x(), c.y(), c.z(), q.w(), q.x(), q.y(), q.z(), v.x(),
+        v.y(), v.z(), w.x(), w.y(), w.z(), f.x(), f.y(), f.z(), t.x(), t.y(), t.z());
   }
   out_ << std::flush;
 }

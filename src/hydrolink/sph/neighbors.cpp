@@ -95,8 +95,7 @@ class Candidates {
 
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
-                    const CellGrid &fluid_grid, const BoundaryView &boundary_view,
-                    Neighbors &out) {
+                    const CellGrid &fluid_grid, const BoundaryView &boundary_view, Neighbors &out) {
   const float h2 = kernel.support() * kernel.support();
   const int threads = omp_get_max_threads();
   out.fluid.reset(x.size(), threads);

@@ -4,15 +4,15 @@
 #include "hydrolink/scene/mesh_file.hpp"
 
 #include <fmt/format.h>
+#include <ignition/common/Console.hh>
+#include <ignition/common/Mesh.hh>
+#include <ignition/common/SubMesh.hh>
 #include <ignition/physics/FeatureList.hh>
 #include <ignition/physics/ForwardStep.hh>
 #include <ignition/physics/FrameSemantics.hh>
 #include <ignition/physics/GetEntities.hh>
 #include <ignition/physics/Link.hh>
 #include <ignition/physics/RequestEngine.hh>
-#include <ignition/common/Console.hh>
-#include <ignition/common/Mesh.hh>
-#include <ignition/common/SubMesh.hh>
 #include <ignition/physics/config.hh>
 #include <ignition/physics/mesh/MeshShape.hh>
 #include <ignition/physics/sdf/ConstructWorld.hh>
@@ -100,10 +100,10 @@ class GzWorld final : public RigidWorld {
   void load_engine(const std::string &file) {
     const std::string path = std::string(IGNITION_PHYSICS_ENGINE_INSTALL_DIR) + "/" + kPluginFile;
     if (loader_.LoadLib(path).count(kPluginName) == 0)
-      throw scene::InputError(fmt::format(
-          "{}: cannot load the rigid-body engine {} from {} (package "
-          "libignition-physics5-dartsim-plugin5)",
-          file, kPluginName, path));
+      throw scene::InputError(
+          fmt::format("{}: cannot load the rigid-body engine {} from {} (package "
+                      "libignition-physics5-dartsim-plugin5)",
+                      file, kPluginName, path));
     engine_ = gzp::RequestEngine3d<Features>::From(loader_.Instantiate(kPluginName));
     if (!engine_)
       throw scene::InputError(
@@ -149,8 +149,8 @@ class GzWorld final : public RigidWorld {
     if (!mesh) return;
     meshes_.push_back(with_normals(scene::load_common_mesh(mesh->file)));
     if (!link->AttachMeshShape(c.name, *meshes_.back(), pose, mesh->scale))
-      throw scene::InputError(fmt::format("{}: dartsim could not attach mesh {}", c.location,
-                                          mesh->file));
+      throw scene::InputError(
+          fmt::format("{}: dartsim could not attach mesh {}", c.location, mesh->file));
   }
 
   double step_;
