@@ -26,8 +26,8 @@ std::string describe(const scene::Shape &shape) {
       return fmt::format("ellipsoid radii {} {} {} m", e.radii.x(), e.radii.y(), e.radii.z());
     }
     std::string operator()(const scene::Mesh &m) const {
-      return fmt::format("mesh {} (scale {} {} {}, {} triangles)", m.file, m.scale.x(),
-                         m.scale.y(), m.scale.z(), m.surface->triangles.size());
+      return fmt::format("mesh {} (scale {} {} {}, {} triangles)", m.file, m.scale.x(), m.scale.y(),
+                         m.scale.z(), m.surface->triangles.size());
     }
     std::string operator()(const scene::Plane &p) const {
       return fmt::format("plane, normal {} {} {} (infinite; sampled where the fluid reaches)",
@@ -39,8 +39,9 @@ std::string describe(const scene::Shape &shape) {
 
 void print_moving_models(std::ostream &out, const driver::World &world) {
   const scene::WorldConfig &c = world.config;
-  fmt::print(out, "moving links            {} ({} fluid lattice points they overlapped removed; "
-                  "rigid step {} s)\n",
+  fmt::print(out,
+             "moving links            {} ({} fluid lattice points they overlapped removed; "
+             "rigid step {} s)\n",
              c.links.size(), world.removed_by_links, c.rigid_step);
   std::string model;
   for (std::size_t k = 0; k < c.links.size(); ++k) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Sets up and builds hydrolink, then runs the dam break into out/dam_break.
+# Sets up and builds hydrolink, then runs the dam break with a floating box into
+# out/dam_break_box.
 # Extra arguments go to `hydrolink run`, e.g. ./scripts/demo.sh --until 0.5 --threads 4
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/setup.sh
-exec "${HYDROLINK_BUILD_DIR:-build}/hydrolink" run worlds/dam_break.sdf --out out/dam_break "$@"
+exec "${HYDROLINK_BUILD_DIR:-build}/hydrolink" run worlds/dam_break_box.sdf --out out/dam_break_box "$@"
