@@ -23,6 +23,8 @@ find_package(fmt REQUIRED)
 find_package(ignition-common4 REQUIRED COMPONENTS graphics)
 find_package(ignition-physics5 REQUIRED COMPONENTS sdf mesh)
 find_package(ignition-plugin1 REQUIRED COMPONENTS loader)
+find_package(ignition-transport11 REQUIRED)
+find_package(ignition-msgs8 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(HYDROLINK_NATIVE AND NOT HYDROLINK_SANITIZE)
@@ -63,16 +65,21 @@ add_library(hydrolink_core STATIC
   src/hydrolink/driver/progress.cpp
   src/hydrolink/driver/frame_writer.cpp
   src/hydrolink/io/vtk.cpp
+  src/hydrolink/io/bgeo.cpp
   src/hydrolink/io/bodies_vtk.cpp
   src/hydrolink/io/frames_csv.cpp
   src/hydrolink/io/bodies_csv.cpp
+  src/hydrolink/io/file_series.cpp
   src/hydrolink/io/atomic_file.cpp
+  src/hydrolink/transport/publisher.cpp
 )
 target_include_directories(hydrolink_core PUBLIC src)
 target_link_libraries(hydrolink_core PUBLIC ignition-common4::ignition-common4-graphics)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12 OpenMP::OpenMP_CXX
   nlohmann_json::nlohmann_json fmt::fmt ignition-physics5::ignition-physics5-sdf
   ignition-physics5::ignition-physics5-mesh ignition-plugin1::loader)
+target_link_libraries(hydrolink_core PUBLIC ignition-transport11::ignition-transport11
+  ignition-msgs8::ignition-msgs8)
 
 add_executable(hydrolink app/main.cpp app/info.cpp)
 target_link_libraries(hydrolink PRIVATE hydrolink_core CLI11::CLI11)

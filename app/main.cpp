@@ -26,6 +26,7 @@ struct RunArgs {
   std::string out = "out";
   int threads = 0;
   bool quiet = false;
+  std::optional<double> publish;
 };
 
 int run_command(const RunArgs &args) {
@@ -38,6 +39,7 @@ int run_command(const RunArgs &args) {
   options.end_time = args.until.value_or(config.end_time);
   options.out = args.out;
   options.progress = !args.quiet && driver::Progress::stderr_is_terminal();
+  options.publish_rate = args.publish.value_or(config.transport.rate);
   const driver::RunTotals t = driver::run(*world, options);
   if (options.progress)
     fmt::print("{} steps to t = {:.4g} s in {:.3g} s (real-time factor {:.3g}), {} frames in {}\n",
@@ -63,6 +65,11 @@ int main(int argc, char **argv) {
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress line, no closing summary line");
+  run_cmd
+      ->add_option("--publish", run.publish,
+                   "Publish live gz-transport topics this many times per wall-clock second "
+                   "(default: the world's <transport><rate>, else off)")
+      ->check(CLI::PositiveNumber);
 
   std::string info_world;
   CLI::App *info_cmd =

@@ -1,7 +1,9 @@
 // Throughput of a whole simulation: runs a world in memory (no output) and prints fluid
 // particle-steps per second, simulated seconds per wall second, solver iterations, density
 // error and peak memory per particle.
-//   bench_dam_break WORLD [SECONDS]      (default: the world's <end_time>)
+//   bench_dam_break WORLD [SECONDS [PUBLISH_RATE]]
+// SECONDS defaults to the world's <end_time>; PUBLISH_RATE (per wall-clock second) turns on the
+// gz-transport topics, to measure what publishing costs.
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/driver/run.hpp"
 #include "hydrolink/scene/input_error.hpp"
@@ -17,7 +19,7 @@
 int main(int argc, char **argv) {
   using namespace hydrolink;
   if (argc < 2) {
-    fmt::print(stderr, "usage: bench_dam_break WORLD [SECONDS]\n");
+    fmt::print(stderr, "usage: bench_dam_break WORLD [SECONDS [PUBLISH_RATE]]\n");
     return 2;
   }
   try {
@@ -26,6 +28,7 @@ int main(int argc, char **argv) {
     driver::RunOptions options;
     options.end_time = argc > 2 ? std::atof(argv[2]) : config.end_time;
     options.write_frames = false;
+    options.publish_rate = argc > 3 ? std::atof(argv[3]) : 0.0;
     const driver::RunTotals t = driver::run(*world, options);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
@@ -33,6 +36,9 @@ int main(int argc, char **argv) {
     const double steps = static_cast<double>(t.steps);
     fmt::print("world                      {}\n", config.name);
     fmt::print("threads                    {}\n", omp_get_max_threads());
+    fmt::print("publishing                 {}\n",
+               options.publish_rate > 0 ? fmt::format("{} per second", options.publish_rate)
+                                        : std::string("off"));
     fmt::print("fluid particles            {}\n", world->fluid.particles().size());
     fmt::print("boundary particles         {}\n", world->boundary.size());
     fmt::print("steps                      {} for {:.3f} s simulated\n", t.steps, t.sim_time);

@@ -11,6 +11,7 @@ packages=(
   build-essential cmake g++
   libeigen3-dev libsdformat-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libignition-common-dev libignition-physics-dev libignition-plugin-dev
+  libignition-transport-dev libignition-msgs-dev ignition-transport-cli
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )

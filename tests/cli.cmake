@@ -77,6 +77,16 @@ _cli_test(cli.info_dam_break 0 stdout "fluid particles" --
           ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/dam_break.sdf)
 _cli_test(cli.info_tiny_tank 0 stdout "fluid particles +2000 " --
           ${_cli_bin} info ${_cli_worlds}/tiny_tank.sdf)
+_cli_test(cli.info_dam_break_box 0 stdout "model 'box'" "link 'body': mass 0.896 kg" --
+          ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/dam_break_box.sdf)
+# A run publishing live topics finishes like any other (the topics: test_transport).
+_cli_test(cli.run_publishing 0 stderr "" --
+          ${_cli_bin} run ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf --until 0.1 --publish 50
+          --out ${_cli_tmp}/publishing --quiet)
+set_tests_properties(cli.run_publishing PROPERTIES
+                     ENVIRONMENT "IGN_IP=127.0.0.1;IGN_PARTITION=hydrolink_cli_publishing")
+_cli_test(cli.run_publish_rate_not_positive 2 stderr "--publish" --
+          ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --publish 0 --out ${_cli_tmp}/p0 --quiet)
 
 # A diverging run exits with 3 and says when and where.
 _cli_test(cli.diverge 3 stderr "diverged at t = [0-9]" "particle [0-9]+" --

@@ -5,8 +5,8 @@
 #   determinism.sh HYDROLINK WORLD [UNTIL]
 #
 # Runs WORLD twice with --threads 2 and once with --threads 1, each into its own temporary
-# directory, and compares frames.csv, bodies.csv (when there are moving models) and every file
-# under fluid/ and bodies/ byte for byte (cmp).
+# directory, and compares frames.csv, bodies.csv (when there are moving models), the .vtk.series
+# files and every file under fluid/ and bodies/ byte for byte (cmp).
 # summary.json is not compared: it holds wall-clock times.
 set -euo pipefail
 
@@ -39,7 +39,7 @@ run() {  # run NAME THREADS
 outputs() {
   (cd "$work/$1" && {
     echo frames.csv
-    if [[ -f bodies.csv ]]; then echo bodies.csv; fi
+    for f in bodies.csv fluid.vtk.series bodies.vtk.series; do if [[ -f $f ]]; then echo $f; fi; done
     find fluid bodies -type f | LC_ALL=C sort
   })
 }

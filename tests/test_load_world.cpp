@@ -122,7 +122,8 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
       "        <density>900</density>\n"
       "        <block><min>1 1 1</min><max>2 2 2</max></block>\n"
       "      </fluid>\n"
-      "      <output><rate>60</rate></output>\n",
+      "      <output><rate>60</rate><format> bgeo  vtk </format></output>\n"
+      "      <transport><rate>10</rate></transport>\n",
       "", "    <gravity>0 1 -3.7</gravity>\n");
   const std::string path = write(text);
   const WorldConfig c = load_world(path);
@@ -143,6 +144,9 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
   EXPECT_DOUBLE_EQ(c.solver.tait_exponent, 7.0);
   EXPECT_DOUBLE_EQ(c.end_time, 2.5);
   EXPECT_DOUBLE_EQ(c.output.rate, 60.0);
+  EXPECT_TRUE(c.output.vtk);
+  EXPECT_TRUE(c.output.bgeo);
+  EXPECT_DOUBLE_EQ(c.transport.rate, 10.0);
   ASSERT_EQ(c.fluids.size(), 2u);
   EXPECT_EQ(c.fluids[0].name, "water");
   EXPECT_DOUBLE_EQ(c.fluids[0].density, 998.0);
@@ -176,6 +180,9 @@ TEST_F(LoadWorld, AppliesDefaults) {
   EXPECT_DOUBLE_EQ(c.solver.speed_of_sound, 0.0);
   EXPECT_DOUBLE_EQ(c.end_time, 1.0);
   EXPECT_DOUBLE_EQ(c.output.rate, 25.0);
+  EXPECT_TRUE(c.output.vtk);
+  EXPECT_FALSE(c.output.bgeo);
+  EXPECT_DOUBLE_EQ(c.transport.rate, 0.0);
   ASSERT_EQ(c.fluids.size(), 1u);
   EXPECT_DOUBLE_EQ(c.fluids[0].density, 1000.0);
   EXPECT_DOUBLE_EQ(c.fluids[0].viscosity, 1e-6);
@@ -448,6 +455,12 @@ TEST_F(LoadWorld, UnknownPluginElement) {
                "unknown element in <plugin> (did you mean <particle_radius>?)");
   expect_error(world(kRadius + kFluid + "      <output><rat>1</rat></output>\n"), "rat", "<output>",
                "unknown element in <output>");
+  expect_error(world(kRadius + kFluid + "      <output><format>vtk ply</format></output>\n"),
+               "format", "<format>", "unknown format 'ply' (valid: vtk, bgeo)");
+  expect_error(world(kRadius + kFluid + "      <output><format> </format></output>\n"), "format",
+               "<format>", "names no format");
+  expect_error(world(kRadius + kFluid + "      <transport><rate>-1</rate></transport>\n"), "rate",
+               "<transport>", "must be positive");
   expect_error(world(kRadius + "      <fluid name=\"w\">\n        <colour>1</colour>\n" +
                      "        <block><min>0 0 0</min><max>1 1 1</max></block>\n      </fluid>\n"),
                "colour", "<colour>", "unknown element in <fluid>");

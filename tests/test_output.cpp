@@ -1,17 +1,15 @@
 // The files `hydrolink run` writes: legacy binary VTK frames parsed back byte by byte,
 // frames.csv and summary.json.
 #include "validation_support.hpp"
+#include "vtk_reader.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
-#include <bit>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <vector>
 
@@ -20,74 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A minimal reader of the legacy VTK layout write_fluid_vtk() promises (VTK file format
-// documentation, "Simple Legacy Formats"): text keywords, big-endian binary arrays.
-struct VtkFrame {
-  std::string title;
-  std::vector<float> points;
-  std::map<std::string, std::vector<float>> floats;  // velocity, density, pressure
-  std::vector<std::int32_t> ids;
-};
-
-template <class T>
-std::vector<T> read_big_endian(std::istream &in, std::size_t count) {
-  std::vector<T> out(count);
-  for (T &v : out) {
-    std::uint32_t u;
-    in.read(reinterpret_cast<char *>(&u), 4);
-    if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
-    std::memcpy(&v, &u, 4);
-  }
-  return out;
-}
-
-VtkFrame read_vtk(const fs::path &path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in) << path;
-  VtkFrame f;
-  std::string line, word;
-  std::getline(in, line);
-  EXPECT_EQ(line, "# vtk DataFile Version 3.0");
-  std::getline(in, f.title);
-  std::getline(in, line);
-  EXPECT_EQ(line, "BINARY");
-  std::getline(in, line);
-  EXPECT_EQ(line, "DATASET POLYDATA");
-  std::size_t n = 0, cells = 0, size = 0;
-  in >> word >> n >> line;
-  EXPECT_EQ(word, "POINTS");
-  EXPECT_EQ(line, "float");
-  in.get();
-  f.points = read_big_endian<float>(in, 3 * n);
-  in >> word >> cells >> size;
-  EXPECT_EQ(word, "VERTICES");
-  EXPECT_EQ(cells, n);
-  in.get();
-  const auto vertices = read_big_endian<std::int32_t>(in, size);
-  for (std::size_t k = 0; k < n; ++k) {
-    EXPECT_EQ(vertices[2 * k], 1);
-    EXPECT_EQ(vertices[2 * k + 1], static_cast<std::int32_t>(k));
-  }
-  in >> word >> size;
-  EXPECT_EQ(word, "POINT_DATA");
-  EXPECT_EQ(size, n);
-  std::string name, type;
-  while (in >> word >> name >> type) {
-    int components = 3;
-    if (word == "SCALARS") {
-      in >> components >> line >> line;  // "1", "LOOKUP_TABLE default"
-      EXPECT_EQ(components, 1);
-    } else {
-      EXPECT_EQ(word, "VECTORS");
-    }
-    in.get();
-    if (type == "int")
-      f.ids = read_big_endian<std::int32_t>(in, n);
-    else
-      f.floats[name] = read_big_endian<float>(in, components * n);
-  }
-  return f;
-}
+using testing::read_vtk;
+using testing::VtkFrame;
 
 TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   const fs::path out = fs::temp_directory_path() / ("hydrolink_output_" + std::to_string(getpid()));
@@ -107,15 +39,17 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   std::ifstream csv(out / "frames.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "frame,time,file,bodies_file");
+  EXPECT_EQ(line, "frame,time,file,bodies_file,bgeo_file");
   std::vector<std::pair<double, std::string>> frames;
   while (std::getline(csv, line)) {
     std::istringstream row(line);
-    std::string frame, time, file, bodies;
+    std::string frame, time, file, bodies, bgeo;
     std::getline(row, frame, ',');
     std::getline(row, time, ',');
     std::getline(row, file, ',');
-    std::getline(row, bodies);
+    std::getline(row, bodies, ',');
+    std::getline(row, bgeo);
+    EXPECT_EQ(bgeo, "");  // vtk only by default
     EXPECT_EQ(bodies, fmt::format("bodies/bodies_{:06d}.vtk", frames.size()));
     EXPECT_TRUE(fs::exists(out / bodies)) << bodies;
     EXPECT_EQ(std::stoi(frame), static_cast<int>(frames.size()));
@@ -123,6 +57,20 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   }
   ASSERT_EQ(frames.size(), 3u);
   for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_NEAR(frames[k].first, 0.01 * k, 1e-9);
+
+  // ParaView's series files list the same frames with their times.
+  for (const char *series : {"fluid.vtk.series", "bodies.vtk.series"}) {
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / series));
+    EXPECT_EQ(s.at("file-series-version"), "1.0") << series;
+    ASSERT_EQ(s.at("files").size(), frames.size()) << series;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      // frames.csv prints 9 significant digits
+      EXPECT_NEAR(s["files"][k].at("time").get<double>(), frames[k].first, 1e-9) << series;
+      EXPECT_TRUE(fs::exists(out / s["files"][k].at("name").get<std::string>())) << series;
+    }
+    EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "fluid.vtk.series"))["files"][1]["name"],
+              frames[1].second);
+  }
 
   const VtkFrame first = read_vtk(out / frames.front().second);
   ASSERT_EQ(first.points.size(), 3 * n);
@@ -156,6 +104,34 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
                           "max_density_error_percent", "mean_pressure_iterations"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_FALSE(summary.at("diverged").get<bool>());
+  fs::remove_all(out);
+}
+
+TEST(Output, BgeoOnlyFramesAreListedAndSized) {
+  const fs::path out = fs::temp_directory_path() / ("hydrolink_bgeo_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  scene::WorldConfig config = testing::test_world("tiny_tank.sdf");
+  config.output.vtk = false;
+  config.output.bgeo = true;
+  auto world = driver::build_world(config);
+  driver::RunOptions options;
+  options.end_time = 0.01;
+  options.out = out;
+  driver::run(*world, options);
+  std::ifstream csv(out / "frames.csv");
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const std::string bgeo = fmt::format("fluid/fluid_{:06d}.bgeo", rows);
+    EXPECT_EQ(line.substr(line.size() - bgeo.size()), bgeo) << line;
+    EXPECT_NE(line.find(",,bodies/"), std::string::npos) << line;  // no .vtk frame
+    // 144 bytes of header, attribute definitions and trailer, 40 per point (see io/bgeo.hpp).
+    EXPECT_EQ(fs::file_size(out / bgeo), 144 + 40 * world->fluid.particles().size());
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+  EXPECT_FALSE(fs::exists(out / "fluid" / "fluid_000000.vtk"));
   fs::remove_all(out);
 }
 

@@ -1,6 +1,7 @@
 #include "hydrolink/driver/frame_writer.hpp"
 
 #include "hydrolink/boundary/shape_mesh.hpp"
+#include "hydrolink/io/bgeo.hpp"
 #include "hydrolink/io/vtk.hpp"
 
 #include <fmt/format.h>
@@ -33,7 +34,13 @@ scene::TriangleMesh surface_of(const scene::Shape &shape, const scene::WorldConf
 }  // namespace
 
 FrameWriter::FrameWriter(const std::filesystem::path &out, const World &world)
-    : out_(prepared(out)), index_(out_ / "frames.csv"), impulse_(world.config.links.size()) {
+    : out_(prepared(out)),
+      index_(out_ / "frames.csv"),
+      fluid_series_(out_ / "fluid.vtk.series"),
+      bodies_series_(out_ / "bodies.vtk.series"),
+      vtk_(world.config.output.vtk),
+      bgeo_(world.config.output.bgeo),
+      impulse_(world.config.links.size()) {
   if (world.rigid) bodies_.emplace(out_ / "bodies.csv");
   for (const scene::Collision &c : world.config.static_collisions)
     surfaces_.push_back({surface_of(c.shape, world.config), c.pose, -1});
@@ -42,7 +49,7 @@ FrameWriter::FrameWriter(const std::filesystem::path &out, const World &world)
       surfaces_.push_back({surface_of(c.shape, world.config), c.pose, static_cast<int>(k)});
 }
 
-std::string FrameWriter::write_surfaces(int frame, double time) const {
+std::string FrameWriter::write_surfaces(int frame, double time) {
   if (surfaces_.empty()) return "";
   std::vector<io::SurfacePart> parts;
   for (const Surface &s : surfaces_) {
@@ -51,6 +58,7 @@ std::string FrameWriter::write_surfaces(int frame, double time) const {
   }
   const std::string file = fmt::format("bodies/bodies_{:06d}.vtk", frame);
   io::write_bodies_vtk(out_ / file, parts, time);
+  bodies_series_.add(file, time);
   return file;
 }
 
@@ -64,10 +72,19 @@ void FrameWriter::add_exchange(const World &world, double dt) {
 
 void FrameWriter::write(const World &world, int frame) {
   const double time = world.fluid.time();
-  const std::string file = fmt::format("fluid/fluid_{:06d}.vtk", frame);
-  io::write_fluid_vtk(out_ / file, world.fluid.particles(), time);
+  io::FrameFiles files;
+  if (vtk_) {
+    files.vtk = fmt::format("fluid/fluid_{:06d}.vtk", frame);
+    io::write_fluid_vtk(out_ / files.vtk, world.fluid.particles(), time);
+    fluid_series_.add(files.vtk, time);
+  }
+  if (bgeo_) {
+    files.bgeo = fmt::format("fluid/fluid_{:06d}.bgeo", frame);
+    io::write_fluid_bgeo(out_ / files.bgeo, world.fluid.particles(), time);
+  }
   if (world.rigid) world.rigid->read_links(states_);
-  index_.add(frame, time, file, write_surfaces(frame, time));
+  files.bodies = write_surfaces(frame, time);
+  index_.add(frame, time, files);
   if (bodies_) {
     std::vector<rigid::Wrench> mean(impulse_.size());
     if (interval_ > 0.0)

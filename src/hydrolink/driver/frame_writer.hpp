@@ -1,12 +1,14 @@
-// The per-frame outputs of a run: fluid/fluid_NNNNNN.vtk, bodies/bodies_NNNNNN.vtk (the
+// The per-frame outputs of a run: fluid/fluid_NNNNNN.vtk and/or .bgeo, bodies/bodies_NNNNNN.vtk (the
 // collision surfaces of every model where they are at that time; cell data `body`: 0 for
-// static models, k + 1 for moving link k), frames.csv and, when models move, bodies.csv with
-// the fluid wrench of each link averaged over the frame interval.
+// static models, k + 1 for moving link k), frames.csv, ParaView series of both .vtk sequences
+// (fluid.vtk.series, bodies.vtk.series) and, when models move, bodies.csv with the fluid wrench
+// of each link averaged over the frame interval.
 #pragma once
 
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/io/bodies_csv.hpp"
 #include "hydrolink/io/bodies_vtk.hpp"
+#include "hydrolink/io/file_series.hpp"
 #include "hydrolink/io/frames_csv.hpp"
 
 #include <filesystem>
@@ -29,10 +31,12 @@ class FrameWriter {
     scene::Pose pose;  // in the world (static) or in its link's frame
     int link;          // -1: static
   };
-  std::string write_surfaces(int frame, double time) const;
+  std::string write_surfaces(int frame, double time);
 
   std::filesystem::path out_;
   io::FrameIndex index_;
+  io::FileSeries fluid_series_, bodies_series_;
+  bool vtk_, bgeo_;
   std::optional<io::BodyTable> bodies_;
   std::vector<rigid::Wrench> impulse_;  // sum of wrench * dt since the last frame
   double interval_ = 0.0;

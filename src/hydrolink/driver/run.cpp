@@ -4,6 +4,7 @@
 #include "hydrolink/driver/progress.hpp"
 #include "hydrolink/io/atomic_file.hpp"
 #include "hydrolink/sph/time_step.hpp"
+#include "hydrolink/transport/publisher.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -66,7 +67,17 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   const double rate = world.config.output.rate;
   std::optional<FrameWriter> frames;
   if (options.write_frames) frames.emplace(options.out, world);
+
   RunTotals totals;
+  std::optional<transport::Publisher> publisher;
+  if (options.publish_rate > 0.0) publisher.emplace(world);
+  const auto run_start = Clock::now();
+  double next_publication = 0.0;  // wall-clock seconds since run_start
+  auto publish = [&] {
+    if (!publisher || seconds_since(run_start) < next_publication) return;
+    next_publication = seconds_since(run_start) + 1.0 / options.publish_rate;
+    publisher->publish(world, totals.wall_time > 0.0 ? world.fluid.time() / totals.wall_time : 0.0);
+  };
   auto write_frame = [&] {
     if (!frames) return;
     const auto start = Clock::now();
@@ -100,6 +111,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
         ++totals.frames;
       }
       progress.update(world.fluid.time(), totals.wall_time);
+      publish();
     }
   } catch (const sph::DivergenceError &e) {
     divergence = e.what();

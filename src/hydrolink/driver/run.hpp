@@ -14,6 +14,7 @@ struct RunOptions {
   std::filesystem::path out = "out";
   bool progress = false;
   bool write_frames = true;
+  double publish_rate = 0.0;  // gz-transport publications per wall-clock second; 0: off
 };
 
 struct RunTotals {

@@ -1,5 +1,6 @@
-// frames.csv: one row `frame,time,file,bodies_file` per output frame, files relative to the
-// output dir (bodies_file empty when the world has no collision shape).
+// frames.csv: one row `frame,time,file,bodies_file,bgeo_file` per output frame, files relative
+// to the output dir: the fluid's .vtk frame, the bodies' .vtk frame and the fluid's .bgeo frame,
+// each empty when not written (format not chosen, no collision shape).
 #pragma once
 
 #include <filesystem>
@@ -8,10 +9,14 @@
 
 namespace hydrolink::io {
 
+struct FrameFiles {
+  std::string vtk, bodies, bgeo;
+};
+
 class FrameIndex {
  public:
   explicit FrameIndex(const std::filesystem::path &path);
-  void add(int frame, double time, const std::string &file, const std::string &bodies_file);
+  void add(int frame, double time, const FrameFiles &files);
 
  private:
   std::ofstream out_;

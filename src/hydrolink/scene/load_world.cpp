@@ -443,11 +443,28 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
   if (config.fluids.empty()) plugin.fail_missing("fluid");
 }
 
+// "vtk", "bgeo" or both, separated by white space.
+void read_formats(const PluginElement &format, OutputConfig &out) {
+  out.vtk = out.bgeo = false;
+  std::istringstream words(format.text());
+  for (std::string word; words >> word;) {
+    if (word == "vtk") {
+      out.vtk = true;
+    } else if (word == "bgeo") {
+      out.bgeo = true;
+    } else {
+      format.fail("unknown format '" + word + "' (valid: vtk, bgeo)");
+    }
+  }
+  if (!out.vtk && !out.bgeo) format.fail("names no format (valid: vtk, bgeo)");
+}
+
 void read_plugin(const PluginElement &plugin, WorldConfig &config) {
-  plugin.expect_children({"particle_radius", "solver", "kernel", "cfl", "max_time_step",
-                          "min_time_step", "max_density_error", "max_divergence_error",
-                          "max_iterations", "xsph", "speed_of_sound", "end_time", "output"},
-                         {"fluid"});
+  plugin.expect_children(
+      {"particle_radius", "solver", "kernel", "cfl", "max_time_step", "min_time_step",
+       "max_density_error", "max_divergence_error", "max_iterations", "xsph", "speed_of_sound",
+       "end_time", "output", "transport"},
+      {"fluid"});
   SolverConfig &s = config.solver;
   const auto radius = plugin.child("particle_radius");
   if (!radius) plugin.fail_missing("particle_radius");
@@ -479,8 +496,14 @@ void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   read_fluids(plugin, config);
   if (const auto output = plugin.child("output")) {
     output->expect_attributes({});
-    output->expect_children({"rate"});
+    output->expect_children({"rate", "format"});
     read_number(*output, "rate", config.output.rate, kPositive);
+    if (const auto format = output->child("format")) read_formats(*format, config.output);
+  }
+  if (const auto transport = plugin.child("transport")) {
+    transport->expect_attributes({});
+    transport->expect_children({"rate"});
+    read_number(*transport, "rate", config.transport.rate, kPositive);
   }
 }
 

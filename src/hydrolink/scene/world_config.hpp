@@ -106,6 +106,11 @@ struct SolverConfig {
 
 struct OutputConfig {
   double rate = 25.0;  // frames per simulated second
+  bool vtk = true, bgeo = false;  // fluid frame formats, <format>
+};
+
+struct TransportConfig {
+  double rate = 0.0;  // publications per wall-clock second; 0: off
 };
 
 struct WorldConfig {
@@ -116,6 +121,7 @@ struct WorldConfig {
   SolverConfig solver;
   std::vector<FluidPhase> fluids;
   OutputConfig output;
+  TransportConfig transport;
   std::vector<Collision> static_collisions;
   std::vector<Link> links;    // of non-static models, in SDF order
   std::vector<Joint> joints;  // of non-static models

@@ -1,0 +1,83 @@
+// Layout of the classic .bgeo, every number big-endian. The facts come from partio's
+// src/lib/io/BGEO.cpp (readBGEO and writeBGEO) and Houdini's geometry format description
+// (SideFX: the Houdini docs' io/formats/geo page, and GPD.txt, "Public Domain Geometry Library -
+// Version 5": binary data is big-endian, a string is a 16-bit length and its characters with no
+// terminator):
+//   "Bgeo", 'V', int32 version 5
+//   int32 NPoints, NPrims, NPointGroups, NPrimGroups, NPointAttrib, NVertexAttrib, NPrimAttrib,
+//         NAttrib (detail attributes)
+//   each point attribute: uint16 name length, name, uint16 size (components), int32 type
+//         (0 float, 1 int, 5 vector), then `size` 4-byte default values
+//   each point: float32 x, y, z, w (homogeneous, 1), then the attributes' components in the order
+//         they were defined
+//   primitive attributes and primitives: none here (NPrims = NPrimAttrib = 0)
+//   each detail attribute, defined as above, then one record of their values
+//   0x00 0xff, the bytes partio ends the file with (its reader stops before them)
+#include "hydrolink/io/bgeo.hpp"
+
+#include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/big_endian.hpp"
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace hydrolink::io {
+namespace {
+
+enum class HoudiniType : std::int32_t { kFloat = 0, kInt = 1, kVector = 5 };
+
+// big_endian.hpp writes 4-byte values; names and sizes in the attribute definitions are 16-bit.
+void put_u16(std::vector<char> &buf, std::uint16_t v) {
+  buf.push_back(static_cast<char>(v >> 8));
+  buf.push_back(static_cast<char>(v & 0xff));
+}
+
+// The defaults (what Houdini gives points that lack the attribute, as after a merge) are zero,
+// as partio writes them; 0.0f and 0 have the same bits.
+void put_attribute(std::vector<char> &buf, std::string_view name, std::uint16_t size,
+                   HoudiniType type) {
+  put_u16(buf, static_cast<std::uint16_t>(name.size()));
+  buf.insert(buf.end(), name.begin(), name.end());
+  put_u16(buf, size);
+  put_big_endian(buf, static_cast<std::int32_t>(type));
+  for (std::uint16_t k = 0; k < size; ++k) put_big_endian(buf, std::int32_t{0});
+}
+
+}  // namespace
+
+void write_fluid_bgeo(const std::filesystem::path &file, const sph::FluidParticles &p,
+                      double time) {
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> by_id(n);
+  for (std::uint32_t i = 0; i < n; ++i) by_id[p.id[i]] = i;
+
+  std::vector<char> buf;
+  buf.reserve(n * 40 + 256);
+  for (char c : {'B', 'g', 'e', 'o', 'V'}) buf.push_back(c);
+  put_big_endian(buf, std::int32_t{5});
+  // Points only, four point attributes, the time as the one detail attribute.
+  for (std::int32_t count : {static_cast<std::int32_t>(n), 0, 0, 0, 4, 0, 0, 1})
+    put_big_endian(buf, count);
+  put_attribute(buf, "velocity", 3, HoudiniType::kVector);
+  put_attribute(buf, "density", 1, HoudiniType::kFloat);
+  put_attribute(buf, "pressure", 1, HoudiniType::kFloat);
+  put_attribute(buf, "id", 1, HoudiniType::kInt);
+  for (std::uint32_t i : by_id) {
+    for (int k = 0; k < 3; ++k) put_big_endian(buf, p.x[i][k]);
+    put_big_endian(buf, 1.0f);
+    for (int k = 0; k < 3; ++k) put_big_endian(buf, p.v[i][k]);
+    put_big_endian(buf, p.density[i]);
+    put_big_endian(buf, p.pressure[i]);
+    put_big_endian(buf, p.id[i]);
+  }
+  put_attribute(buf, "time", 1, HoudiniType::kFloat);
+  put_big_endian(buf, static_cast<float>(time));
+  buf.push_back('\x00');
+  buf.push_back('\xff');
+  write_atomically(file, [&](std::ostream &out) {
+    out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  });
+}
+
+}  // namespace hydrolink::io

@@ -1,0 +1,42 @@
+// Live Gazebo transport (ignition-transport 11) topics of a running world: the fluid particles,
+// the moving links' poses, the fluid's wrenches on them and world statistics. The simulation
+// thread only copies a snapshot; a background thread builds and sends the messages.
+//
+// Topics, <name> being the world's name:
+//   /world/<name>/fluid/particles  ignition.msgs.PointCloudPacked  x y z vx vy vz pressure
+//   /world/<name>/pose/info        ignition.msgs.Pose_V            one pose per moving link
+//   /world/<name>/fluid/wrench     ignition.msgs.Param_V           one wrench per moving link
+//   /world/<name>/stats            ignition.msgs.WorldStatistics
+// See publisher.cpp for the layout of each message.
+#pragma once
+
+#include <memory>
+
+namespace hydrolink::driver {
+struct World;
+}
+
+namespace hydrolink::transport {
+
+class Publisher {
+ public:
+  // Advertises the topics and starts the background thread. Throws scene::InputError when the
+  // world's name cannot be part of a topic name.
+  explicit Publisher(const driver::World &world);
+  // Sends the last snapshot handed over if it is still waiting, then stops the thread.
+  ~Publisher();
+  Publisher(const Publisher &) = delete;
+  Publisher &operator=(const Publisher &) = delete;
+
+  // Called on the simulation thread (one thread at a time) at the publishing rate: copies the
+  // particles' positions, velocities and pressures, the links' current states, the last
+  // exchange's wrenches, the time, the step count and real_time_factor, then returns without
+  // waiting. A snapshot the background thread has not picked up yet is replaced by this one.
+  void publish(const driver::World &world, double real_time_factor);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hydrolink::transport
