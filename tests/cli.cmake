@@ -101,6 +101,12 @@ add_test(NAME cli.determinism_moving_body
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
                  ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 0.2)
 set_tests_properties(cli.determinism_moving_body PROPERTIES LABELS unit TIMEOUT 600)
+# SIGKILL during a run leaves only whole frames.
+add_test(NAME cli.kill_mid_write
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_mid_write.sh ${_cli_bin}
+                 ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 3)
+set_tests_properties(cli.kill_mid_write PROPERTIES LABELS unit TIMEOUT 120
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Both run the simulation with several threads. With OpenMP's default (spinning) wait policy,
 # threads that wait at a barrier spin; when ctest -j runs other tests on the same cores, a run
