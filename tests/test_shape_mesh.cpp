@@ -4,15 +4,14 @@
 #include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/boundary/shape_mesh.hpp"
 #include "hydrolink/io/bodies_vtk.hpp"
+#include "vtk_reader.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -214,18 +213,6 @@ TEST(ShapeMesh, RejectsPlanesAndNonPositiveEdges) {
   EXPECT_THROW(boundary::triangulate(scene::Sphere{1.0}, std::nan("")), std::invalid_argument);
 }
 
-template <class T>
-std::vector<T> read_big_endian(std::istream &in, std::size_t count) {
-  std::vector<T> out(count);
-  for (T &v : out) {
-    std::uint32_t u;
-    in.read(reinterpret_cast<char *>(&u), 4);
-    if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
-    std::memcpy(&v, &u, 4);
-  }
-  return out;
-}
-
 // Reads "WORD count [more]" after the binary block before it (which ends in a newline).
 std::size_t expect_section(std::istream &in, const std::string &keyword) {
   std::string word;
@@ -262,20 +249,20 @@ TEST(BodiesVtk, TwoPartsReadBackInWorldCoordinates) {
   in >> word;
   EXPECT_EQ(word, "float");
   in.get();
-  const auto points = read_big_endian<float>(in, 3 * nv);
+  const auto points = testing::read_big_endian<float>(in, 3 * nv);
   EXPECT_EQ(expect_section(in, "POLYGONS"), nt);
   std::size_t size = 0;
   in >> size;
   EXPECT_EQ(size, 4 * nt);
   in.get();
-  const auto polygons = read_big_endian<std::int32_t>(in, size);
+  const auto polygons = testing::read_big_endian<std::int32_t>(in, size);
   EXPECT_EQ(expect_section(in, "CELL_DATA"), nt);
   std::getline(in, line);
   std::getline(in, line);
   EXPECT_EQ(line, "SCALARS body int 1");
   std::getline(in, line);
   EXPECT_EQ(line, "LOOKUP_TABLE default");
-  const auto bodies = read_big_endian<std::int32_t>(in, nt);
+  const auto bodies = testing::read_big_endian<std::int32_t>(in, nt);
   EXPECT_EQ(in.get(), '\n');
   EXPECT_EQ(in.get(), std::char_traits<char>::eof());
 

@@ -9,13 +9,9 @@
 namespace hydrolink::boundary {
 namespace {
 
-float support_of(const sph::AnyKernel &kernel) {
-  return std::visit([](const auto &k) { return k.support(); }, kernel);
-}
-
 // Akinci volumes of one link's particles among themselves (the link is rigid, so once).
 std::vector<float> link_volumes(std::span<const Vec3f> x, const sph::AnyKernel &kernel) {
-  sph::CellGrid grid(support_of(kernel));
+  sph::CellGrid grid(sph::support(kernel));
   const std::vector<std::uint32_t> order = grid.sort_order(x);
   std::vector<Vec3f> sorted(x.size());
   for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = x[order[i]];
@@ -30,7 +26,7 @@ std::vector<float> link_volumes(std::span<const Vec3f> x, const sph::AnyKernel &
 
 MovingBoundary::MovingBoundary(const std::vector<scene::Link> &links, double particle_diameter,
                                double spacing, const sph::AnyKernel &kernel)
-    : grid_(support_of(kernel)), count_(links.size(), 0) {
+    : grid_(sph::support(kernel)), count_(links.size(), 0) {
   const double offset = wall_offset(kernel, particle_diameter, spacing);
   for (std::size_t k = 0; k < links.size(); ++k) {
     const std::size_t first = local_x_.size();

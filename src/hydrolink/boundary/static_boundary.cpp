@@ -12,10 +12,6 @@ namespace {
 // A tile is a square of kTilePoints x kTilePoints boundary particles.
 constexpr int kTilePoints = 16;
 
-float support_of(const sph::AnyKernel &kernel) {
-  return std::visit([](const auto &k) { return k.support(); }, kernel);
-}
-
 }  // namespace
 
 std::vector<float> boundary_volumes(std::span<const Vec3f> x, const sph::CellGrid &grid,
@@ -50,7 +46,7 @@ StaticBoundary::StaticBoundary(const std::vector<scene::Collision> &collisions,
     : spacing_(spacing),
       offset_(wall_offset(kernel, particle_diameter, spacing)),
       kernel_(kernel),
-      grid_(support_of(kernel)),
+      grid_(sph::support(kernel)),
       count_(collisions.size(), 0) {
   for (std::size_t k = 0; k < collisions.size(); ++k) {
     const scene::Collision &c = collisions[k];

@@ -95,6 +95,10 @@ double lattice_sum(const Kernel &kernel, double spacing) {
 // The kernel is chosen once per run; stages std::visit it and run a loop specialised for it.
 using AnyKernel = std::variant<CubicKernel, WendlandKernel>;
 
+inline float support(const AnyKernel &kernel) {
+  return std::visit([](const auto &k) { return k.support(); }, kernel);
+}
+
 inline double lattice_sum(const AnyKernel &kernel, double spacing) {
   return std::visit([&](const auto &k) { return lattice_sum(k, spacing); }, kernel);
 }
