@@ -104,7 +104,7 @@ set_tests_properties(cli.determinism_moving_body PROPERTIES LABELS unit TIMEOUT 
 # SIGKILL during a run leaves only whole frames.
 add_test(NAME cli.kill_mid_write
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_mid_write.sh ${_cli_bin}
-                 ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 3)
+                 ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 5)
 set_tests_properties(cli.kill_mid_write PROPERTIES LABELS unit TIMEOUT 120
                      ENVIRONMENT OMP_NUM_THREADS=1)
 

@@ -5,18 +5,25 @@
 # names an existing file, and the series
 # files are complete JSON. Half-written data may only sit in *.tmp files.
 #
-#   kill_mid_write.sh HYDROLINK WORLD SECONDS_BEFORE_KILL
+#   kill_mid_write.sh HYDROLINK WORLD FRAMES_BEFORE_KILL
+# The run is killed once it has listed that many frames (however slow the build, e.g. under
+# sanitizers), while it writes the next ones.
 set -euo pipefail
 
 hydrolink=$1
 world=$2
-wait_s=$3
+frames_before_kill=$3
 out=$(mktemp -d "${TMPDIR:-/tmp}/hydrolink-kill.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 
 "$hydrolink" run "$world" --until 100 --quiet --out "$out" &
 pid=$!
-sleep "$wait_s"
+for _ in $(seq 600); do  # at most 60 s
+  rows=0
+  if [[ -f $out/frames.csv ]]; then rows=$(($(wc -l <"$out/frames.csv") - 1)); fi
+  ((rows >= frames_before_kill)) && break
+  sleep 0.1
+done
 kill -KILL "$pid"
 wait "$pid" 2>/dev/null || true
 
@@ -33,7 +40,7 @@ check_frames() {  # check_frames DIR: headers and one common size
     s=$(($(stat -c %s "$f") - $(head -n 2 "$f" | tail -n 1 | wc -c)))
     if [[ -z $size ]]; then size=$s; elif [[ $s != "$size" ]]; then fail "$f: $s bytes, others $size"; fi
   done
-  ((n >= 2)) || fail "$dir: only $n frames before the kill (wait longer)"
+  ((n >= frames_before_kill)) || fail "$dir: only $n frames before the kill"
   echo "$dir: $n frames of $size bytes besides their title"
 }
 check_frames fluid
