@@ -13,6 +13,7 @@ option(HYDROLINK_NATIVE "Optimise for the building machine's CPU (-march=native)
 option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HYDROLINK_TESTS "Build the tests" ON)
 option(HYDROLINK_BENCH "Build the benchmarks" ON)
+option(HYDROLINK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments the core)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(sdformat12 REQUIRED)
@@ -28,7 +29,9 @@ find_package(ignition-transport11 REQUIRED)
 find_package(ignition-msgs8 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(HYDROLINK_NATIVE AND NOT HYDROLINK_SANITIZE)
+# Not in the fuzz build either: with AVX-512, Eigen code inlined here expects 64-byte alignment
+# of matrices that DART (built for generic x86-64) allocates, and UBSan stops on it.
+if(HYDROLINK_NATIVE AND NOT HYDROLINK_SANITIZE AND NOT HYDROLINK_FUZZ)
   add_compile_options(-march=native)
 endif()
 if(HYDROLINK_SANITIZE)
@@ -98,4 +101,16 @@ if(HYDROLINK_TESTS)
 endif()
 if(HYDROLINK_BENCH AND NOT HYDROLINK_SANITIZE)
   add_subdirectory(bench)
+endif()
+
+# libFuzzer targets (fuzz/): the core and everything linking it built with coverage
+# instrumentation, ASan and UBSan; the targets themselves link libFuzzer.
+if(HYDROLINK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HYDROLINK_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(hydrolink_core PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -gline-tables-only)
+  target_link_options(hydrolink_core INTERFACE -fsanitize=address,undefined)
+  add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,47 @@
+// Shared by the fuzz targets: a private scratch directory per process, removed at exit, and
+// writing an input into a file there (the loaders read paths, not buffers).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace hydrolink::fuzz {
+
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "hydrolink_fuzz_XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) {
+      std::perror("hydrolink fuzz: mkdtemp");
+      std::abort();
+    }
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);  // does not follow symbolic links
+  }
+  ScratchDir(const ScratchDir &) = delete;
+  ScratchDir &operator=(const ScratchDir &) = delete;
+
+  const std::filesystem::path &path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void write_file(const std::filesystem::path &file, const void *data, std::size_t size) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(static_cast<const char *>(data), static_cast<std::streamsize>(size));
+  if (!out.flush()) {
+    std::fprintf(stderr, "hydrolink fuzz: cannot write %s\n", file.c_str());
+    std::abort();
+  }
+}
+
+}  // namespace hydrolink::fuzz
