@@ -72,6 +72,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/driver/progress.cpp
   src/hydrolink/driver/frame_writer.cpp
   src/hydrolink/driver/checkpoint.cpp
+  src/hydrolink/driver/divergence_watch.cpp
   src/hydrolink/io/vtk.cpp
   src/hydrolink/io/bgeo.cpp
   src/hydrolink/io/bodies_vtk.cpp

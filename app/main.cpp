@@ -12,6 +12,8 @@
 #include <omp.h>
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -19,6 +21,16 @@ namespace {
 
 constexpr int kBadInput = 2;
 constexpr int kDiverged = 3;
+
+// CLI::PositiveNumber's message prints its range with the largest double in full (300 digits).
+const CLI::Validator kPositive(
+    [](std::string &text) -> std::string {
+      double value = 0.0;
+      if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value <= 0.0)
+        return "must be a positive number, got " + text;
+      return {};
+    },
+    "POSITIVE");
 
 struct RunArgs {
   std::string world;
@@ -34,6 +46,9 @@ struct RunArgs {
 int run_command(const RunArgs &args) {
   using namespace hydrolink;
   if (args.threads > 0) omp_set_num_threads(args.threads);
+  const std::filesystem::path out(args.out);
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+    throw scene::InputError(fmt::format("--out {}: exists and is not a directory", args.out));
   const scene::WorldConfig config = scene::load_world(args.world);
   auto world = driver::build_world(config);
   for (const std::string &w : config.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -64,20 +79,20 @@ int main(int argc, char **argv) {
   run_cmd
       ->add_option("--until", run.until,
                    "End time in simulated seconds (default: the world's <end_time>)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str();
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   run_cmd->add_flag("--quiet", run.quiet, "No progress line, no closing summary line");
   run_cmd
       ->add_option("--publish", run.publish,
                    "Publish live gz-transport topics this many times per wall-clock second "
                    "(default: the world's <transport><rate>, else off)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   run_cmd
       ->add_option("--checkpoint-every", run.checkpoint_every,
                    "Write the complete state to OUT/checkpoints/ every this many simulated seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   run_cmd->add_option("--resume", run.resume,
                       "Continue from a checkpoint of WORLD (frames continue its numbering)");
 

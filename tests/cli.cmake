@@ -88,10 +88,25 @@ set_tests_properties(cli.run_publishing PROPERTIES
 _cli_test(cli.run_publish_rate_not_positive 2 stderr "--publish" --
           ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --publish 0 --out ${_cli_tmp}/p0 --quiet)
 
-# A diverging run exits with 3 and says when and where.
-_cli_test(cli.diverge 3 stderr "diverged at t = [0-9]" "particle [0-9]+" --
-          ${_cli_bin} run ${_cli_worlds}/diverge.sdf --out ${_cli_tmp}/diverge --quiet)
-set_tests_properties(cli.diverge PROPERTIES TIMEOUT 60)
+# Bad command lines: a plain message, exit code 2.
+file(WRITE ${_cli_tmp}/a_file "")
+_cli_test(cli.out_is_a_file 2 stderr "--out .*a_file: exists and is not a directory" --
+          ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --out ${_cli_tmp}/a_file --quiet)
+_cli_test(cli.until_negative 2 stderr "--until: must be a positive number, got -1" --
+          ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --until -1 --out ${_cli_tmp}/neg --quiet)
+
+# A diverging run exits with 3 and says when, where and which check caught it: one world per
+# check (tests/worlds/diverge*.sdf say how each blows up).
+_cli_test(cli.diverge 3 stderr "diverged at t = [0-9]" "wall check" "particle [0-9]+"
+          "static collision 'floor'" -- ${_cli_bin} run ${_cli_worlds}/diverge.sdf --out ${_cli_tmp}/diverge --quiet)
+_cli_test(cli.diverge_speed 3 stderr "diverged at t = 0.2" "speed check" "particle [0-9]+" --
+          ${_cli_bin} run ${_cli_worlds}/diverge_speed.sdf --out ${_cli_tmp}/diverge_speed --quiet)
+_cli_test(cli.diverge_energy 3 stderr "diverged at t = [0-9]" "energy check" --
+          ${_cli_bin} run ${_cli_worlds}/diverge_energy.sdf --out ${_cli_tmp}/diverge_energy --quiet)
+_cli_test(cli.diverge_time_step 3 stderr "diverged at t = 0.6" "time step check" "200 steps" --
+          ${_cli_bin} run ${_cli_worlds}/diverge_time_step.sdf --out ${_cli_tmp}/diverge_ts --quiet)
+set_tests_properties(cli.diverge cli.diverge_speed cli.diverge_energy cli.diverge_time_step
+                     PROPERTIES TIMEOUT 120)
 
 # Same world, same output, whatever the number of threads.
 add_test(NAME cli.determinism

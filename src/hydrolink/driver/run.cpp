@@ -1,6 +1,7 @@
 #include "hydrolink/driver/run.hpp"
 
 #include "hydrolink/driver/checkpoint.hpp"
+#include "hydrolink/driver/divergence_watch.hpp"
 #include "hydrolink/driver/frame_writer.hpp"
 #include "hydrolink/driver/progress.hpp"
 #include "hydrolink/io/atomic_file.hpp"
@@ -26,12 +27,16 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+struct Divergence {
+  std::string message, check;
+};
+
 const char *solver_name(sph::PressureSolverKind kind) {
   return kind == sph::PressureSolverKind::dfsph ? "dfsph" : "wcsph";
 }
 
 void write_summary(const std::filesystem::path &path, const World &world, const RunTotals &t,
-                   const std::optional<std::string> &divergence) {
+                   const std::optional<Divergence> &divergence) {
   const double steps = std::max<double>(1.0, static_cast<double>(t.steps));
   const std::size_t n = world.fluid.particles().size();
   nlohmann::ordered_json j;
@@ -58,8 +63,18 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["max_density_error_percent"] = 100.0 * t.density_error_max;
   j["mean_pressure_iterations"] = double(t.density_iterations) / steps;
   j["mean_divergence_iterations"] = double(t.divergence_iterations) / steps;
+  j["unconverged_density_solves"] = t.density_unconverged;
+  j["unconverged_divergence_solves"] = t.divergence_unconverged;
+  nlohmann::ordered_json limits;
+  for (std::size_t b = 0; b < sph::kTimeStepBounds; ++b)
+    limits[sph::kTimeStepBoundNames[b]] = t.limited_by[b];
+  j["time_step_limited_by"] = limits;
+  j["interrupted"] = t.interrupted;
   j["diverged"] = divergence.has_value();
-  if (divergence) j["divergence"] = *divergence;
+  if (divergence) {
+    j["divergence"] = divergence->message;
+    j["divergence_check"] = divergence->check;
+  }
   io::write_atomically(path, [&](std::ostream &out) { out << j.dump(2) << "\n"; });
 }
 
@@ -86,7 +101,8 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     frames->write(world, totals.frames);
     totals.output_time += seconds_since(start);
   };
-  // Kept only for checkpoints: a resumed run goes on recording where its checkpoint stopped.
+  // For checkpoints (periodic or on interrupt): a resumed run goes on recording where its
+  // checkpoint stopped.
   coupling::RigidLog rigid_inputs(world.config.links.size());
   if (options.resume.empty()) {
     write_frame();
@@ -103,31 +119,43 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     return every > 0.0 ? static_cast<long>(std::floor(world.fluid.time() / every + 1e-9)) : 0L;
   };
   long checkpoints = checkpoint_index();
-  auto write_checkpoint = [&] {
-    if (every <= 0.0 || checkpoint_index() <= checkpoints) return;
-    checkpoints = checkpoint_index();
+  auto save = [&](const std::string &name) {
     RunPosition position{
         totals.frames,
         frames ? frames->impulse() : std::vector<rigid::Wrench>(world.config.links.size()),
         frames ? frames->interval() : 0.0, rigid_inputs};
-    save_checkpoint(options.out / "checkpoints" / fmt::format("checkpoint_{:06d}.bin", checkpoints),
-                    world, position);
+    save_checkpoint(options.out / "checkpoints" / name, world, position);
+  };
+  auto write_checkpoint = [&] {
+    if (every <= 0.0 || checkpoint_index() <= checkpoints) return;
+    checkpoints = checkpoint_index();
+    save(fmt::format("checkpoint_{:06d}.bin", checkpoints));
   };
 
   Progress progress(options.progress, options.end_time, world.fluid.particles().size());
   // Steps land exactly on frame times k / rate and on the end time.
   const double eps = 1e-9 * std::max(1.0, options.end_time);
-  std::optional<std::string> divergence;
+  std::optional<Divergence> divergence;
   std::exception_ptr failure;
+  DivergenceWatch watch(world);
+  const int max_iterations = world.fluid.model().max_iterations;
   try {
     while (world.fluid.time() < options.end_time - eps) {
+      if (options.interrupt && options.interrupt->load()) {
+        totals.interrupted = true;
+        break;
+      }
       const double next_frame = std::min(totals.frames / rate, options.end_time);
       const auto start = Clock::now();
       const sph::StepStats &s = world.step(next_frame - world.fluid.time());
+      watch.check(world, s);
       totals.wall_time += seconds_since(start);
       if (frames) frames->add_exchange(world, s.dt);
-      if (every > 0.0 && world.rigid) rigid_inputs.record(s.dt, world.exchange.wrenches);
+      if (world.rigid) rigid_inputs.record(s.dt, world.exchange.wrenches);
       ++totals.steps;
+      ++totals.limited_by[static_cast<std::size_t>(s.limited_by)];
+      totals.density_unconverged += s.density_iterations >= max_iterations;
+      totals.divergence_unconverged += s.divergence_iterations >= max_iterations;
       totals.sim_time = world.fluid.time();
       totals.density_error_sum += s.density_error;
       totals.density_error_max = std::max(totals.density_error_max, s.density_error);
@@ -143,10 +171,17 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       publish();
     }
   } catch (const sph::DivergenceError &e) {
-    divergence = e.what();
+    divergence = Divergence{e.what(), e.check};
     failure = std::current_exception();
   }
   progress.finish();
+  if (totals.interrupted && options.write_frames) save("interrupted.bin");
+  if (totals.density_unconverged + totals.divergence_unconverged > 0)
+    fmt::print(stderr,
+               "warning: {} density and {} divergence solves of {} steps stopped at "
+               "max_iterations = {} above their tolerance (see summary.json)\n",
+               totals.density_unconverged, totals.divergence_unconverged, totals.steps,
+               max_iterations);
   if (options.write_frames) write_summary(options.out / "summary.json", world, totals, divergence);
   if (failure) std::rethrow_exception(failure);
   return totals;

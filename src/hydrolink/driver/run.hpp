@@ -4,6 +4,8 @@
 
 #include "hydrolink/driver/build.hpp"
 
+#include <array>
+#include <atomic>
 #include <filesystem>
 #include <functional>
 
@@ -19,6 +21,9 @@ struct RunOptions {
   double checkpoint_every = 0.0;
   // A checkpoint of this world to continue from instead of t = 0.
   std::filesystem::path resume;
+  // Set (e.g. by a signal handler) to stop at the end of the current step: the run then writes
+  // its summary ("interrupted": true) and out/checkpoints/interrupted.bin. Null: never.
+  const std::atomic<bool> *interrupt = nullptr;
 };
 
 struct RunTotals {
@@ -29,12 +34,17 @@ struct RunTotals {
   double output_time = 0.0;                                 // s spent writing frames
   double density_error_sum = 0.0, density_error_max = 0.0;  // fractions, per-step averages
   long long density_iterations = 0, divergence_iterations = 0;
+  // Steps whose density (divergence) solve stopped at max_iterations above its tolerance.
+  long long density_unconverged = 0, divergence_unconverged = 0;
+  // Steps whose length each bound of the time step stage decided (sph::TimeStepBound order).
+  std::array<long long, sph::kTimeStepBounds> limited_by{};
+  bool interrupted = false;
 };
 
 // Called after every step; tests use it to record measurements along the way.
 using StepObserver = std::function<void(const World &, const sph::StepStats &)>;
 
-// Throws sph::DivergenceError when the fluid diverges (the summary is still written).
+// Throws sph::DivergenceError when the run diverges (the summary is still written).
 RunTotals run(World &world, const RunOptions &options, const StepObserver &observer = {});
 
 }  // namespace hydrolink::driver

@@ -26,8 +26,15 @@ struct Workspace {
   std::vector<std::uint16_t> neighbour_count;
 };
 
+// What decided a step's length (see choose_time_step).
+enum class TimeStepBound { cfl, max_time_step, solver, output, min_time_step };
+inline constexpr std::size_t kTimeStepBounds = 5;
+inline constexpr const char *kTimeStepBoundNames[kTimeStepBounds] = {
+    "cfl", "max_time_step", "solver", "output", "min_time_step"};
+
 struct StepStats {
   double dt = 0.0;
+  TimeStepBound limited_by = TimeStepBound::max_time_step;
   int density_iterations = 0;
   int divergence_iterations = 0;
   double density_error = 0.0;     // fraction, average, after the density solve

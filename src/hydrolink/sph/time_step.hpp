@@ -9,17 +9,21 @@
 
 namespace hydrolink::sph {
 
+// A run that has blown up: thrown by the time step stage (a NaN, or a speed the minimum time
+// step cannot follow) and by the driver's DivergenceWatch. what() says when, where and which
+// check caught it.
 class DivergenceError : public std::runtime_error {
  public:
-  DivergenceError(double time, std::int32_t id, const Vec3f &x, float speed, float limit);
+  // check: a short name of the check ("speed", "wall", "energy", "time step"); detail: what it
+  // found, naming the particle or body and where.
+  DivergenceError(double time, std::string check, const std::string &detail);
   double time;
-  std::int32_t particle;
-  Vec3f position;
-  float speed;
+  std::string check;
 };
 
-// Returns the new time step; `bound` is the pressure solver's own limit and `limit` the
-// caller's (e.g. to land on the next output frame). Throws DivergenceError.
+// Returns the new time step and records in ctx.stats which bound decided it; `bound` is the
+// pressure solver's own limit and `limit` the caller's (e.g. to land on the next output frame).
+// Throws DivergenceError.
 float choose_time_step(const StepContext &ctx, float bound, float limit, double time);
 
 }  // namespace hydrolink::sph

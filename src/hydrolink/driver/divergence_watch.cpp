@@ -1,0 +1,133 @@
+#include "hydrolink/driver/divergence_watch.hpp"
+
+#include "hydrolink/sph/parallel.hpp"
+#include "hydrolink/sph/time_step.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+
+namespace hydrolink::driver {
+
+double fluid_kinetic_energy(const sph::FluidParticles &p) {
+  return sph::deterministic_sum(
+      p.size(), [&](std::size_t i) { return 0.5 * double(p.mass[i]) * double(p.v[i].squaredNorm()); });
+}
+
+DivergenceWatch::DivergenceWatch(const World &world) {
+  for (const scene::Collision &c : world.config.static_collisions) {
+    walls_.emplace_back(c.shape);
+    to_wall_.push_back(c.pose.inverse());
+  }
+  start_energy_window(world);
+}
+
+void DivergenceWatch::start_energy_window(const World &world) {
+  const sph::FluidParticles &p = world.fluid.particles();
+  window_energy_ = fluid_kinetic_energy(p);
+  window_start_ = world.fluid.time();
+  window_supply_ = 0.0;
+  const double mass =
+      sph::deterministic_sum(p.size(), [&](std::size_t i) { return double(p.mass[i]); });
+  noise_ = mass * std::max(double(world.fluid.model().gravity.norm()), 1.0) *
+           world.fluid.model().particle_radius;
+}
+
+void DivergenceWatch::check(const World &world, const sph::StepStats &stats) {
+  check_walls(world);
+  check_energy(world, stats.dt);
+  check_time_step(world, stats);
+}
+
+// Only particles with a static boundary neighbour are tested: the CFL condition moves a
+// particle less than a diameter per step, so none gets deeper than the wall layer's support
+// without being seen here first.
+void DivergenceWatch::check_walls(const World &world) const {
+  if (walls_.empty()) return;
+  const sph::FluidParticles &p = world.fluid.particles();
+  const sph::BoundaryView view = world.boundary.view();
+  const sph::Neighbors &n = world.fluid.neighbors();
+  const double r = world.fluid.model().particle_radius;
+  const auto count = static_cast<std::int64_t>(p.size());
+  std::atomic<std::int64_t> first{count};  // smallest offending index: thread-count independent
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < count; ++i) {
+    bool near_wall = false;
+    for (const sph::BoundaryPair &q : n.boundary.of(i)) near_wall |= view.owner[q.b] == 0;
+    if (!near_wall) continue;
+    const Eigen::Vector3d x = p.x[i].cast<double>();
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+      if (walls_[k](to_wall_[k] * x, r) < -r) {
+        std::int64_t seen = first.load();
+        while (i < seen && !first.compare_exchange_weak(seen, i)) {
+        }
+        break;
+      }
+  }
+  if (first.load() == count) return;
+  const std::int64_t i = first.load();
+  const Eigen::Vector3d x = p.x[i].cast<double>();
+  std::size_t k = 0;
+  while (k + 1 < walls_.size() && !(walls_[k](to_wall_[k] * x, r) < -r)) ++k;
+  const scene::Collision &c = world.config.static_collisions[k];
+  throw sph::DivergenceError(
+      world.fluid.time(), "wall",
+      fmt::format("fluid particle {} at ({:.4g}, {:.4g}, {:.4g}) m is {:.3g} m inside the static "
+                  "collision '{}' of model '{}' ({}), deeper than one particle radius ({:.3g} m)",
+                  p.id[i], x.x(), x.y(), x.z(), -walls_[k](to_wall_[k] * x), c.name, c.model,
+                  c.location, r));
+}
+
+// Within each window: the kinetic energy may grow by what gravity and the bodies supplied (with
+// a factor of two for the pressure solve's own error), by half of what it was at the window's
+// start, and by the energy of the whole fluid falling one particle radius (the floor below which
+// motion is noise). Checked every step, so a violent blow-up stops at once.
+void DivergenceWatch::check_energy(const World &world, double dt) {
+  const sph::FluidParticles &p = world.fluid.particles();
+  const Eigen::Vector3d g = world.fluid.model().gravity.cast<double>();
+  if (world.fluid.time() - window_start_ >= kEnergyWindow) start_energy_window(world);
+  // Gravity's work over the advection x += dt v, exactly.
+  double supply = dt * sph::deterministic_sum(p.size(), [&](std::size_t i) {
+                    return double(p.mass[i]) * g.dot(p.v[i].cast<double>());
+                  });
+  // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
+  const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
+  for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {
+    const rigid::LinkState &link = world.exchange.links[k];
+    const sph::BoundaryImpulse &j = impulses[k + 1];
+    const Eigen::Vector3d about_com = j.angular - link.center_of_mass.cross(j.linear);
+    supply += std::abs(j.linear.dot(link.linear_velocity)) +
+              std::abs(about_com.dot(link.angular_velocity));
+  }
+  window_supply_ += std::max(supply, 0.0);
+  const double energy = fluid_kinetic_energy(p);
+  const double allowed = 1.5 * window_energy_ + 2.0 * window_supply_ + noise_;
+  if (energy > allowed)
+    throw sph::DivergenceError(
+        world.fluid.time(), "energy",
+        fmt::format("the fluid's kinetic energy rose from {:.4g} J to {:.4g} J in {:.3g} s, while "
+                    "gravity and the moving bodies supplied at most {:.4g} J",
+                    window_energy_, energy, world.fluid.time() - window_start_, window_supply_));
+}
+
+// Counts only steps that the CFL condition wanted shorter than min_time_step: a world may set
+// min_time_step = max_time_step on purpose.
+void DivergenceWatch::check_time_step(const World &world, const sph::StepStats &stats) {
+  const double min_dt = world.fluid.model().min_time_step;
+  // Steps shortened to land on an output frame neither count nor break the run of steps.
+  if (stats.limited_by == sph::TimeStepBound::min_time_step)
+    ++stuck_steps_;
+  else if (stats.limited_by != sph::TimeStepBound::output)
+    stuck_steps_ = 0;
+  if (stuck_steps_ < kStuckSteps) return;
+  throw sph::DivergenceError(
+      world.fluid.time(), "time step",
+      fmt::format("the time step has been held at min_time_step = {:.3g} s for {} steps in a row: "
+                  "something moves faster than cfl * 2 r / min_time_step = {:.4g} m/s (fluid "
+                  "or a moving body)",
+                  min_dt, stuck_steps_, world.fluid.model().speed_limit()));
+}
+
+}  // namespace hydrolink::driver
