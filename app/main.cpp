@@ -1,5 +1,6 @@
 // The hydrolink command line: `run` simulates a world, `info` describes it.
-// Exit codes: 0 success, 2 bad input, 3 the simulation diverged.
+// Exit codes: 0 success, 2 bad input, 3 the simulation diverged, 128 + the signal (130 for
+// SIGINT, 143 for SIGTERM) when a signal stopped the run (summary and checkpoint written).
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/driver/progress.hpp"
 #include "hydrolink/driver/run.hpp"
@@ -12,7 +13,9 @@
 #include <omp.h>
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -21,6 +24,17 @@ namespace {
 
 constexpr int kBadInput = 2;
 constexpr int kDiverged = 3;
+
+// Set by SIGINT / SIGTERM; the run stops at the end of its current step. A lock-free atomic is
+// what a signal handler may touch.
+std::atomic<bool> g_interrupt{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int signal) {
+  g_signal.store(signal);
+  g_interrupt.store(true);
+}
 
 // CLI::PositiveNumber's message prints its range with the largest double in full (300 digits).
 const CLI::Validator kPositive(
@@ -59,7 +73,15 @@ int run_command(const RunArgs &args) {
   options.publish_rate = args.publish.value_or(config.transport.rate);
   options.checkpoint_every = args.checkpoint_every;
   options.resume = args.resume;
+  options.interrupt = &g_interrupt;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   const driver::RunTotals t = driver::run(*world, options);
+  if (t.interrupted) {
+    fmt::print(stderr, "interrupted at t = {:.6f} s: summary and {}/checkpoints/interrupted.bin written\n",
+               t.sim_time, args.out);
+    return 128 + g_signal.load();
+  }
   if (options.progress)
     fmt::print("{} steps to t = {:.4g} s in {:.3g} s (real-time factor {:.3g}), {} frames in {}\n",
                t.steps, t.sim_time, t.wall_time, t.wall_time > 0 ? t.sim_time / t.wall_time : 0.0,

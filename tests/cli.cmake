@@ -95,6 +95,11 @@ _cli_test(cli.out_is_a_file 2 stderr "--out .*a_file: exists and is not a direct
 _cli_test(cli.until_negative 2 stderr "--until: must be a positive number, got -1" --
           ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --until -1 --out ${_cli_tmp}/neg --quiet)
 
+# SIGINT / SIGTERM: exit 130 / 143, summary and a checkpoint that --resume accepts.
+add_test(NAME cli.interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
+set_tests_properties(cli.interrupt PROPERTIES LABELS unit TIMEOUT 180 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # A diverging run exits with 3 and says when, where and which check caught it: one world per
 # check (tests/worlds/diverge*.sdf say how each blows up).
 _cli_test(cli.diverge 3 stderr "diverged at t = [0-9]" "wall check" "particle [0-9]+"
