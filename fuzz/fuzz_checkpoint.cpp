@@ -8,12 +8,15 @@
 // world takes 0.3 s to build); the
 // target wraps the body in what a checkpoint of that world starts and ends with (magic, version,
 // the world file's hash; the trailing checksum), so that most inputs get past those checks into
-// the sections. 3: the body is the whole file as is, for the world that bit 2 picks. scene::InputError is the expected
-// outcome of a bad checkpoint (and sph::DivergenceError of a step on a strange fluid); any
-// other exception escapes and aborts.
+// the sections. 3: the body is the whole file as is, for the world that bit 2 picks.
+// scene::InputError is the expected outcome of a bad checkpoint (and sph::DivergenceError of a step
+// on a strange fluid); any other exception escapes and aborts.
 //
 // Seeds: HYDROLINK_FUZZ_WRITE_SEEDS=DIR fuzz_checkpoint writes, for each world, the body of a
 // real checkpoint taken after a few exchanges into DIR (fluid.bin, link.bin) and exits.
+// HYDROLINK_FUZZ_WRITE_CHECKPOINT=FILE fuzz_checkpoint INPUT also writes the checkpoint file the
+// target made of INPUT to FILE (for tests/fuzz_regressions/checkpoint/, which `hydrolink run
+// --resume` reads).
 #include "fuzz_support.hpp"
 
 #include "hydrolink/driver/build.hpp"
@@ -135,6 +138,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     const std::string bytes = target.wrap(data + 1, size - 1);
     hydrolink::fuzz::write_file(file, bytes.data(), bytes.size());
   }
+  if (const char *copy = std::getenv("HYDROLINK_FUZZ_WRITE_CHECKPOINT"))
+    fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
   driver::World &world = *target.world;
   try {
     (void)driver::load_checkpoint(file, world);

@@ -77,10 +77,15 @@ class Reader {
     take(&value, sizeof(T));
     return value;
   }
+  // A count of items that take at least `each` bytes apiece in the rest of the file.
+  std::uint64_t get_count(std::size_t each) {
+    const auto n = get<std::uint64_t>();
+    if (n > (bytes_.size() - at_) / each) fail("a section is longer than the file");
+    return n;
+  }
   template <class T>
   void get(std::vector<T> &values) {
-    const auto n = get<std::uint64_t>();
-    if (n > (bytes_.size() - at_) / sizeof(T)) fail("a section is longer than the file");
+    const auto n = get_count(sizeof(T));
     values.resize(n);
     take(values.data(), n * sizeof(T));
   }
@@ -143,9 +148,16 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
         if (((array.size() != particles.size()) || ...)) r.fail("particle arrays differ in length");
       },
       particles.arrays());
+  // Frames list the particles by id: the ids must be 0 .. n - 1, each once.
+  std::vector<bool> seen(particles.size(), false);
+  for (const std::int32_t id : particles.id) {
+    if (id < 0 || static_cast<std::size_t>(id) >= seen.size() || seen[id])
+      r.fail("particle ids are not 0 .. n - 1, each once");
+    seen[id] = true;
+  }
   boundary::StaticBoundary::State walls;
   r.get(walls.x), r.get(walls.volume), r.get(walls.count);
-  walls.sampled.resize(r.get<std::uint64_t>());
+  walls.sampled.resize(r.get_count(sizeof(std::uint64_t)));  // each list starts with its count
   for (auto &tiles : walls.sampled) r.get(tiles);
   std::vector<double> rigid_inputs;
   r.get(rigid_inputs);
