@@ -112,13 +112,6 @@ struct Target {
 
 }  // namespace
 
-// gz-physics' DART plugin profiles every world step with ign-common's Remotery, whose samples
-// LeakSanitizer cannot see being held (not hydrolink's memory).
-extern "C" const char *__lsan_default_suppressions() {
-  return "leak:libignition-common4-profiler.so\n";
-}
-extern "C" const char *__lsan_default_options() { return "print_suppressions=0"; }
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
   static std::array<Target, 2> targets = [] {
     ignition::common::Console::SetVerbosity(0);

@@ -2,6 +2,9 @@
 // the extension (value % 3: .stl, .obj, .dae) and the scale ((value / 3) % 2: 1 1 1, or
 // -1 2 0.5, which also turns the surface inside out); the rest is the file. scene::InputError is
 // the expected outcome of bad input; any other exception escapes and aborts.
+//
+// ign-common's COLLADA loader still crashes on some well-formed but odd .dae files (see
+// docs/reliability.md#fuzzing); HYDROLINK_FUZZ_MESH_NO_DAE=1 skips .dae inputs (.ci/run).
 #include "fuzz_support.hpp"
 
 #include "hydrolink/scene/input_error.hpp"
@@ -17,9 +20,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     ignition::common::Console::SetVerbosity(0);
     return hydrolink::fuzz::ScratchDir();
   }();
-  if (size == 0) return -1;  // not worth keeping in the corpus
+  static const bool no_dae = std::getenv("HYDROLINK_FUZZ_MESH_NO_DAE") != nullptr;
+  if (size == 0 || (no_dae && data[0] % 3 == 2)) return -1;  // not kept in the corpus
   static const std::array<const char *, 3> extensions{".stl", ".obj", ".dae"};
-  const std::filesystem::path file = scratch.path() / (std::string("mesh") + extensions[data[0] % 3]);
+  const std::filesystem::path file =
+      scratch.path() / (std::string("mesh") + extensions[data[0] % 3]);
   const hydrolink::scene::Vec3 scale =
       (data[0] / 3) % 2 == 0 ? hydrolink::scene::Vec3(1, 1, 1) : hydrolink::scene::Vec3(-1, 2, 0.5);
   hydrolink::fuzz::write_file(file, data + 1, size - 1);

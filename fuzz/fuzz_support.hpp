@@ -1,5 +1,6 @@
-// Shared by the fuzz targets: a private scratch directory per process, removed at exit, and
-// writing an input into a file there (the loaders read paths, not buffers).
+// Shared by the fuzz targets: a private scratch directory per process, removed at exit,
+// writing an input into a file there (the loaders read paths, not buffers), and the leak
+// suppressions.
 #pragma once
 
 #include <cstddef>
@@ -10,12 +11,24 @@
 #include <fstream>
 #include <string>
 
+// Leaks that are not hydrolink's (each target includes this header once):
+// - gz-physics' DART plugin profiles every world step with ign-common's Remotery, whose samples
+//   LeakSanitizer cannot see being held;
+// - ign-common's COLLADA loader loses the mesh it is building when reading it throws (the
+//   exception becomes an InputError).
+extern "C" const char *__lsan_default_suppressions() {
+  return "leak:libignition-common4-profiler.so\n"
+         "leak:ignition::common::ColladaLoader::Load\n";
+}
+extern "C" const char *__lsan_default_options() { return "print_suppressions=0"; }
+
 namespace hydrolink::fuzz {
 
 class ScratchDir {
  public:
   ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "hydrolink_fuzz_XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "hydrolink_fuzz_XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr) {
       std::perror("hydrolink fuzz: mkdtemp");
       std::abort();

@@ -14,6 +14,7 @@ packages=(
   libignition-transport-dev libignition-msgs-dev ignition-transport-cli
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  libtinyxml2-dev
 )
 
 missing=()

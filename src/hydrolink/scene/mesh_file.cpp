@@ -11,11 +11,14 @@
 #include <ignition/common/Mesh.hh>
 #include <ignition/common/MeshManager.hh>
 #include <ignition/common/SubMesh.hh>
+#include <tinyxml2.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -133,6 +136,25 @@ void orient_outward(TriangleMesh &mesh, const std::string &path) {
     for (Triangle &t : mesh.triangles) std::swap(t[1], t[2]);
 }
 
+// ign-common's COLLADA loader goes on after a failed XML parse and reads what it expects
+// without checking that it is there: a file that is not XML, or lacks the <COLLADA version>
+// root or the <scene><instance_visual_scene url> it starts from, crashes it. Checked first.
+// (Deeper in a well-formed file it still trusts elements, attributes and indices to be there:
+// docs/reliability.md#fuzzing.)
+void check_collada(const std::string &path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    fail(path, fmt::format("not a readable COLLADA (XML) file: {}", doc.ErrorStr()));
+  const tinyxml2::XMLElement *root = doc.FirstChildElement("COLLADA");
+  if (root == nullptr || root->Attribute("version") == nullptr)
+    fail(path, "not a COLLADA file: no <COLLADA version=\"...\"> root element");
+  const tinyxml2::XMLElement *scene = root->FirstChildElement("scene");
+  const tinyxml2::XMLElement *instance =
+      scene ? scene->FirstChildElement("instance_visual_scene") : nullptr;
+  if (instance == nullptr || instance->Attribute("url") == nullptr)
+    fail(path, "COLLADA file without <scene><instance_visual_scene url=\"...\">");
+}
+
 }  // namespace
 
 const ignition::common::Mesh &load_common_mesh(const std::string &path) {
@@ -143,9 +165,17 @@ const ignition::common::Mesh &load_common_mesh(const std::string &path) {
   if (!manager.IsValidFilename(path))
     fail(path, fmt::format("unsupported mesh format '{}' (ign-common reads .stl, .obj and .dae)",
                            fs::path(path).extension().string()));
+  std::string extension = fs::path(path).extension().string();
+  for (char &c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".dae") check_collada(path);
   // An absolute path keeps ign-common from searching its own resource paths, and gives each file
   // one cache entry however it is named.
-  const auto *mesh = manager.Load(fs::absolute(path).lexically_normal().string());
+  const ignition::common::Mesh *mesh = nullptr;
+  try {
+    mesh = manager.Load(fs::absolute(path).lexically_normal().string());
+  } catch (const std::exception &e) {  // e.g. the COLLADA loader reading a missing attribute
+    fail(path, fmt::format("ign-common could not read the mesh: {}", e.what()));
+  }
   if (mesh == nullptr) fail(path, "ign-common could not read the mesh");
   return *mesh;
 }
