@@ -8,17 +8,24 @@
 #include "hydrolink/scene/input_error.hpp"
 
 #include <fmt/format.h>
+#include <tinyxml2.h>
 #include <ignition/common/Mesh.hh>
 #include <ignition/common/MeshManager.hh>
 #include <ignition/common/SubMesh.hh>
-#include <tinyxml2.h>
 
+#include <algorithm>
+#include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -155,6 +162,72 @@ void check_collada(const std::string &path) {
     fail(path, "COLLADA file without <scene><instance_visual_scene url=\"...\">");
 }
 
+// ign-common's OBJ loader indexes the vertex, normal and texture coordinate arrays with a face's
+// indices unchecked, and reads a normal (texture coordinate) for every face vertex once the file
+// has any: a face naming a vertex the file does not have crashes it. Checked first, the way its
+// tinyobjloader reads faces ("f v", "f v/t", "f v//n", "f v/t/n"; 1-based, negative: relative).
+void check_obj(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  std::vector<std::string_view> lines;
+  for (std::size_t at = 0; at <= text.size();) {
+    const std::size_t end = std::min(text.find_first_of("\r\n", at), text.size());
+    std::string_view line(text.data() + at, end - at);
+    line = line.substr(0, line.find('\0'));  // where a C string ends
+    const std::size_t start = line.find_first_not_of(" \t");
+    lines.push_back(start == std::string_view::npos ? std::string_view() : line.substr(start));
+    at = end + 1;
+  }
+  const auto kind = [](std::string_view line) {  // 0: v, 1: vt, 2: vn, 3: f, -1: other
+    const auto is_space = [&](std::size_t k) {
+      return line.size() > k && (line[k] == ' ' || line[k] == '\t');
+    };
+    if (line.starts_with("f") && is_space(1)) return 3;
+    if (line.starts_with("vt") && is_space(2)) return 1;
+    if (line.starts_with("vn") && is_space(2)) return 2;
+    if (line.starts_with("v") && is_space(1)) return 0;
+    return -1;
+  };
+  std::array<long, 3> total{}, so_far{};
+  for (std::string_view line : lines)
+    if (const int k = kind(line); k >= 0 && k < 3) ++total[k];
+  static constexpr std::array<const char *, 3> names{"vertex", "texture coordinate", "normal"};
+  static constexpr std::array<const char *, 3> plurals{"vertices", "texture coordinates",
+                                                       "normals"};
+  int number = 0;
+  for (std::string_view line : lines) {
+    ++number;
+    const int k = kind(line);
+    if (k >= 0 && k < 3) ++so_far[k];
+    if (k != 3) continue;
+    std::istringstream words{std::string(line.substr(2))};
+    for (std::string word; words >> word;) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        std::string_view field = word;
+        for (std::size_t skip = 0; skip < a && !field.empty(); ++skip) {
+          const std::size_t slash = field.find('/');
+          field = slash == std::string_view::npos ? std::string_view() : field.substr(slash + 1);
+        }
+        field = field.substr(0, field.find('/'));
+        const auto bad = [&](const std::string &why) {
+          fail(path, fmt::format("line {}: face vertex '{}': {}", number, word, why));
+        };
+        if (field.empty()) {
+          if (a == 0 || total[a] > 0)
+            bad(fmt::format("no {} index (the file has {} {})", names[a], total[a], plurals[a]));
+          continue;
+        }
+        long index = 0;
+        const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), index);
+        if (ec != std::errc() || end != field.data() + field.size() || index == 0 ||
+            (index > 0 && index > total[a]) || (index < 0 && so_far[a] + index < 0))
+          bad(fmt::format("{} index '{}' names none of the file's {} {}", names[a], field, total[a],
+                          plurals[a]));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 const ignition::common::Mesh &load_common_mesh(const std::string &path) {
@@ -168,6 +241,7 @@ const ignition::common::Mesh &load_common_mesh(const std::string &path) {
   std::string extension = fs::path(path).extension().string();
   for (char &c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".dae") check_collada(path);
+  if (extension == ".obj") check_obj(path);
   // An absolute path keeps ign-common from searching its own resource paths, and gives each file
   // one cache entry however it is named.
   const ignition::common::Mesh *mesh = nullptr;
