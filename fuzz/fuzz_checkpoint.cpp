@@ -136,9 +136,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   driver::World &world = *target.world;
   try {
     (void)driver::load_checkpoint(file, world);
-  } catch (const scene::InputError &) {
+  } catch (const scene::InputError &e) {
+    hydrolink::fuzz::report(e.what());
     return 0;
   }
+  hydrolink::fuzz::report("accepted");
   // Accepted: what a resumed run does next.
   io::write_fluid_vtk(scratch.path() / "fluid.vtk", world.fluid.particles(), world.fluid.time());
   try {

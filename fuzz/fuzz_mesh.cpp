@@ -30,7 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   hydrolink::fuzz::write_file(file, data + 1, size - 1);
   try {
     (void)hydrolink::scene::read_mesh_file(file.string(), scale);
-  } catch (const hydrolink::scene::InputError &) {
+    hydrolink::fuzz::report("accepted");
+  } catch (const hydrolink::scene::InputError &e) {
+    hydrolink::fuzz::report(e.what());
   }
   // ign-common caches every mesh by path for the life of the process: drop it, so that the next
   // input is read afresh.

@@ -57,4 +57,10 @@ inline void write_file(const std::filesystem::path &file, const void *data, std:
   }
 }
 
+// With HYDROLINK_FUZZ_VERBOSE set, says what became of each input (replaying inputs by hand).
+inline void report(const char *outcome) {
+  static const bool verbose = std::getenv("HYDROLINK_FUZZ_VERBOSE") != nullptr;
+  if (verbose) std::fprintf(stderr, "hydrolink fuzz: %s\n", outcome);
+}
+
 }  // namespace hydrolink::fuzz

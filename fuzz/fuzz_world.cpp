@@ -41,7 +41,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   hydrolink::fuzz::write_file(sandbox.file, data, size);
   try {
     (void)hydrolink::scene::load_world(sandbox.file.string());
-  } catch (const hydrolink::scene::InputError &) {
+  } catch (const hydrolink::scene::InputError &e) {
+    hydrolink::fuzz::report(e.what());
+    return 0;
   }
+  hydrolink::fuzz::report("accepted");
   return 0;
 }
