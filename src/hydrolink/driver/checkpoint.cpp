@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -168,6 +169,18 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   r.check_consumed();
   if (position.impulse.size() != world.config.links.size()) r.fail("link count differs");
   if (!world.rigid && !rigid_inputs.empty()) r.fail("rigid-body inputs for a world without links");
+  // They are replayed into DART, which asserts on the non-finite poses that absurd inputs give:
+  // each exchange's time step no longer than the fluid's longest (float), its forces and
+  // torques (N, N m) within far more than a fluid exerts.
+  const std::size_t stride = 1 + 6 * world.config.links.size();
+  const double max_dt = world.config.solver.max_time_step * (1.0 + 1e-6);
+  constexpr double kMaxWrench = 1e12;
+  for (std::size_t k = 0; k < rigid_inputs.size(); ++k) {
+    const double x = rigid_inputs[k];
+    if (k % stride == 0 ? !(x > 0.0 && x <= max_dt) : !(std::abs(x) <= kMaxWrench))
+      r.fail(fmt::format("rigid-body input {} of exchange {} is out of range: {}", k % stride,
+                         k / stride, x));
+  }
   try {
     world.boundary.restore_walls(std::move(walls));
     position.rigid_inputs = coupling::RigidLog(world.config.links.size(), std::move(rigid_inputs));
