@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace hydrolink::boundary {
@@ -16,8 +18,9 @@ constexpr int kTilePoints = 16;
 }  // namespace
 
 std::vector<float> boundary_volumes(std::span<const Vec3f> x, const sph::CellGrid &grid,
-                                    const sph::AnyKernel &kernel) {
+                                    const sph::AnyKernel &kernel, std::span<const Vec3f> normals) {
   std::vector<float> volume(x.size());
+  const bool oriented = !normals.empty();
   std::visit(
       [&](const auto &k) {
         const float h2 = k.support() * k.support();
@@ -30,6 +33,7 @@ std::vector<float> boundary_volumes(std::span<const Vec3f> x, const sph::CellGri
               for (int dx = -1; dx <= 1; ++dx) {
                 const sph::IndexRange r = grid.find({c.x + dx, c.y + dy, c.z + dz});
                 for (std::uint32_t j = r.begin; j < r.end; ++j) {
+                  if (oriented && normals[b].dot(normals[j]) < -0.5f) continue;
                   const float d2 = (x[b] - x[j]).squaredNorm();
                   if (d2 < h2) sum += k.value(std::sqrt(d2));
                 }
@@ -59,12 +63,42 @@ StaticBoundary::StaticBoundary(const std::vector<scene::Collision> &collisions,
           {k, origin.cast<float>(), n.cast<float>(), u.cast<float>(), v.cast<float>(), {}});
       continue;
     }
-    for (const Vec3 &p : sample_surface(erode(c.shape, offset_), spacing)) {
+    auto layer = std::make_shared<const scene::Shape>(erode(c.shape, offset_));
+    for (const Vec3 &p : sample_surface(*layer, spacing)) {
       x_.push_back((c.pose * p).cast<float>());
       ++count_[k];
     }
+    layers_.push_back({layer, ShapeDistance(*layer), c.pose.inverse()});
   }
   rebuild();
+}
+
+std::vector<Vec3f> StaticBoundary::normals() const {
+  std::vector<Vec3f> n(x_.size(), Vec3f::Zero());
+  const double h = 1e-3 * spacing_;  // central differences of the layer's signed distance
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < x_.size(); ++b) {
+    const Vec3 x = x_[b].cast<double>();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const PlaneTiles &plane : planes_) {
+      const double d = std::abs(plane.normal.cast<double>().dot(x - plane.origin.cast<double>()));
+      if (d < nearest) nearest = d, n[b] = plane.normal;
+    }
+    for (const Layer &layer : layers_) {
+      const Vec3 p = layer.to_local * x;
+      const double d = std::abs(layer.distance(p, nearest + h));
+      if (!(d < nearest)) continue;
+      nearest = d;
+      Vec3 g;
+      for (int a = 0; a < 3; ++a) {
+        const Vec3 e = h * Vec3::Unit(a);
+        g[a] = layer.distance(p + e) - layer.distance(p - e);
+      }
+      const Vec3 world = layer.to_local.linear().transpose() * g;
+      n[b] = world.norm() > 0.0 ? Vec3f(world.normalized().cast<float>()) : Vec3f::Zero();
+    }
+  }
+  return n;
 }
 
 void StaticBoundary::add_tile(PlaneTiles &plane, std::int64_t tu, std::int64_t tv) {
@@ -134,7 +168,7 @@ void StaticBoundary::rebuild() {
   for (std::size_t i = 0; i < order.size(); ++i) x[i] = x_[order[i]];
   x_.swap(x);
   grid_.index(x_);
-  volume_ = boundary_volumes(x_, grid_, kernel_);
+  volume_ = boundary_volumes(x_, grid_, kernel_, normals());
 }
 
 }  // namespace hydrolink::boundary

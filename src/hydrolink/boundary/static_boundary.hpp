@@ -3,6 +3,7 @@
 // volumes and the cell grid the neighbour search queries.
 #pragma once
 
+#include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/scene/world_config.hpp"
 #include "hydrolink/sph/cell_grid.hpp"
 #include "hydrolink/sph/kernel.hpp"
@@ -56,21 +57,34 @@ class StaticBoundary {
     Vec3f origin, normal, u, v;  // world frame; u, v span the plane
     std::set<Tile> sampled;
   };
+  // The surface a finite collision's particles lie on: the shape eroded by the offset.
+  struct Layer {
+    std::shared_ptr<const scene::Shape> shape;  // in the collision frame
+    ShapeDistance distance;
+    Eigen::Isometry3d to_local;
+  };
   void add_tile(PlaneTiles &plane, std::int64_t tu, std::int64_t tv);
   void rebuild();  // sorts by cell, recomputes Akinci volumes, indexes the grid
+  // Outward unit normal of the layer each particle lies on (zero where it has none).
+  std::vector<Vec3f> normals() const;
 
   double spacing_, offset_;
   sph::AnyKernel kernel_;
   sph::CellGrid grid_;
   std::vector<PlaneTiles> planes_;
+  std::vector<Layer> layers_;
   std::vector<Vec3f> x_;
   std::vector<float> volume_;
   std::vector<std::size_t> count_;
 };
 
 // Akinci et al. 2012, eq. (4): V_b = 1 / sum_k W(x_b - x_k) over the boundary neighbours k of b
-// (b included). Points must be indexed in `grid`.
+// (b included). Points must be indexed in `grid`. With `normals` (one per point, outward), a
+// neighbour on a surface facing the other way (n_b . n_k < -1/2: the far side of a wall thinner
+// than the kernel support) does not count: it is no boundary the fluid at b's side touches, and
+// counting it would leave that side reading light (-4 % for a 2 cm wall at r = 5 mm).
 std::vector<float> boundary_volumes(std::span<const Vec3f> x, const sph::CellGrid &grid,
-                                    const sph::AnyKernel &kernel);
+                                    const sph::AnyKernel &kernel,
+                                    std::span<const Vec3f> normals = {});
 
 }  // namespace hydrolink::boundary
