@@ -37,6 +37,12 @@ void iterate(StepContext &ctx, std::vector<float> &total, int min_iterations, fl
   Workspace &w = ctx.work;
   const auto n = static_cast<std::int64_t>(p.size());
   const float dt = ctx.dt;
+  // A free-surface particle that is not being compressed keeps no stiffness from the last step:
+  // re-applied whole, it would kick the particle off the surface, and expansion is no error
+  // that the iterations would take back (the spray of a still tank).
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (w.neighbour_count[i] < kMinNeighboursForDivergence && !(residual(i) > 0.0f)) total[i] = 0.0f;
   apply_stiffness(ctx, total, dt);  // warm start
   w.residual.resize(n);
   w.stiffness.resize(n);
