@@ -27,10 +27,10 @@ struct Workspace {
 };
 
 // What decided a step's length (see choose_time_step).
-enum class TimeStepBound { cfl, max_time_step, solver, output, min_time_step };
-inline constexpr std::size_t kTimeStepBounds = 5;
+enum class TimeStepBound { cfl, max_time_step, gravity, solver, output, min_time_step };
+inline constexpr std::size_t kTimeStepBounds = 6;
 inline constexpr const char *kTimeStepBoundNames[kTimeStepBounds] = {
-    "cfl", "max_time_step", "solver", "output", "min_time_step"};
+    "cfl", "max_time_step", "gravity", "solver", "output", "min_time_step"};
 
 struct StepStats {
   double dt = 0.0;

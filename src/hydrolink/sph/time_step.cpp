@@ -21,6 +21,8 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
   TimeStepBound &by = ctx.stats.limited_by;
   float dt = m.max_time_step;
   by = TimeStepBound::max_time_step;
+  if (const float g = m.gravity.norm(); g > 0.0f && kGravityStepFactor * std::sqrt(m.diameter() / g) < dt)
+    dt = kGravityStepFactor * std::sqrt(m.diameter() / g), by = TimeStepBound::gravity;
   if (bound < dt) dt = bound, by = TimeStepBound::solver;
   if (limit < dt) dt = limit, by = TimeStepBound::output;
   if (p.size() == 0) return dt;

@@ -1,5 +1,14 @@
 // Time step stage: the CFL condition dt = cfl * 2r / max(|v_i + dt a_i|, |v_b|) within the model's
 // bounds, and the divergence check (a NaN, or a speed the minimum time step cannot follow).
+//
+// Under gravity the step is also bounded by kGravityStepFactor sqrt(2r / |g|), the force
+// condition of explicit SPH (Monaghan 1992, "Smoothed particle hydrodynamics", ARA&A 30:
+// dt <= lambda sqrt(h / |a|)) with the acceleration a fluid at rest is held against. The CFL
+// condition alone lets a still fluid take max_time_step whatever the particle size, and a still
+// tank blows up above about 0.15 sqrt(2r / g) (5 ms at r = 5 mm, 4.5 ms at r = 2.5 mm), while
+// 0.1 and 0.125 sqrt(2r / g) kept tanks at r = 2.5, 5 and 10 mm at rest (docs/reliability.md).
+// 0.125 is the larger of the two: at 0.1 the validation figures moved (the held sphere's
+// buoyancy by 3.5 %, through the per-step XSPH smoothing and tolerances).
 #pragma once
 
 #include "hydrolink/sph/step_context.hpp"
@@ -12,6 +21,8 @@ namespace hydrolink::sph {
 // A run that has blown up: thrown by the time step stage (a NaN, or a speed the minimum time
 // step cannot follow) and by the driver's DivergenceWatch. what() says when, where and which
 // check caught it.
+inline constexpr float kGravityStepFactor = 0.125f;
+
 class DivergenceError : public std::runtime_error {
  public:
   // check: a short name of the check ("speed", "wall", "energy", "time step"); detail: what it
