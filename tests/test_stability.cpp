@@ -1,0 +1,131 @@
+// Stability matrix (issue 17): still tanks of water at every particle size a user may pick, two
+// tank shapes, walls one and two kernel supports thick, both pressure solvers, at the default
+// max_time_step and at a far larger one (the gravity bound of the time step must hold it). Each
+// must stay stable and inside: no divergence check trips, no particle gets more than a radius
+// into a wall, the mean density error stays within the solver's tolerance, and after settling no
+// particle is faster than free fall over the water's depth, sqrt(2 g H) (a blow-up passes it at
+// once). Not asserted, because it does not hold yet: that the water is at rest. The rms speed
+// after 0.3 s, printed, is 0.04-0.2 m/s: the fluid creeps along the tank's edges, where single
+// Akinci layers read light (docs/reliability.md). Walls half a support thick blow up in the
+// first step (the energy check catches it); they are left out until that is fixed.
+#include "body_worlds.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hydrolink {
+namespace {
+
+struct Case {
+  double radius;             // m
+  int nx, ny, nz;            // water block, in particle diameters
+  double wall;               // wall thickness, in kernel supports (4 r)
+  scene::SolverKind solver;
+  double max_time_step;      // s; 0: the default
+};
+
+std::string name(const Case &c) {
+  return fmt::format("r{}mm_{}x{}x{}_wall{}_{}{}", c.radius * 1e3, c.nx, c.ny, c.nz, c.wall,
+                     c.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph",
+                     c.max_time_step > 0 ? "_dt" + std::to_string(c.max_time_step) : "");
+}
+
+std::string still_tank(const Case &c) {
+  const double d = 2.0 * c.radius, lx = c.nx * d, ly = c.ny * d, depth = c.nz * d;
+  const double w = c.wall * 4.0 * c.radius, h = 1.5 * depth;
+  auto box = [&](const char *n, double x, double y, double z, double sx, double sy, double sz) {
+    return fmt::format(
+        "<collision name=\"{}\"><pose>{:.6g} {:.6g} {:.6g} 0 0 0</pose><geometry><box><size>"
+        "{:.6g} {:.6g} {:.6g}</size></box></geometry></collision>\n",
+        n, x, y, z, sx, sy, sz);
+  };
+  return fmt::format(
+      "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"still\">\n"
+      "<gravity>0 0 -9.81</gravity>\n"
+      "<model name=\"tank\"><static>true</static><link name=\"walls\">\n{}{}{}{}{}"
+      "</link></model>\n"
+      "<plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
+      "<particle_radius>{}</particle_radius><solver>{}</solver>{}\n"
+      "<fluid name=\"water\"><block><min>0 0 0</min><max>{} {} {}</max></block></fluid>\n"
+      "</plugin></world></sdf>\n",
+      box("floor", lx / 2, ly / 2, -w / 2, lx + 2 * w, ly + 2 * w, w),
+      box("x_min", -w / 2, ly / 2, h / 2, w, ly + 2 * w, h),
+      box("x_max", lx + w / 2, ly / 2, h / 2, w, ly + 2 * w, h),
+      box("y_min", lx / 2, -w / 2, h / 2, lx, w, h),
+      box("y_max", lx / 2, ly + w / 2, h / 2, lx, w, h), c.radius,
+      c.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph",
+      c.max_time_step > 0 ? fmt::format("<max_time_step>{}</max_time_step>", c.max_time_step)
+                          : "",
+      lx, ly, depth);
+}
+
+class StillTank : public ::testing::TestWithParam<Case> {};
+
+TEST_P(StillTank, StaysStableAndInside) {
+  const Case c = GetParam();
+  const scene::WorldConfig config = testing::load_text_world(still_tank(c), name(c));
+  auto world = driver::build_world(config);
+  const double r = c.radius, d = 2.0 * r, g = config.gravity.norm();
+  const double lx = c.nx * d, ly = c.ny * d;
+  const double end = 0.6, settled = 0.3;
+  double max_speed = 0.0, sum_v2 = 0.0, error = 0.0, deepest = 1e9;
+  long samples = 0, steps = 0;
+  auto observe = [&](const driver::World &w, const sph::StepStats &s) {
+    const auto &p = w.fluid.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Eigen::Vector3d x = p.x[i].cast<double>();
+      deepest = std::min({deepest, x.x(), lx - x.x(), x.y(), ly - x.y(), x.z()});
+    }
+    if (w.fluid.time() < settled) return;
+    error += s.density_error, ++steps;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double v2 = p.v[i].squaredNorm();
+      max_speed = std::max(max_speed, std::sqrt(v2));
+      sum_v2 += v2, ++samples;
+    }
+  };
+  testing::run_in_memory(*world, end, observe);
+  const double scale = std::sqrt(2.0 * g * c.nz * d), rms = std::sqrt(sum_v2 / std::max(samples, 1L));
+  const double tolerance = c.solver == scene::SolverKind::dfsph
+                               ? config.solver.max_density_error / 100.0
+                               : 0.005;  // WCSPH: g h / c^2 at the floor, see test_hydrostatic
+  std::printf(
+      "  %s: %zu particles; after %.1f s: max speed %.3f m/s (bound %.3f), rms %.4f m/s; "
+      "mean density error %.4f %% (bound %.4f %%); deepest centre %.2f mm into a wall\n",
+      name(c).c_str(), world->fluid.particles().size(), settled, max_speed, scale, rms,
+      100.0 * error / std::max(steps, 1L), 100.0 * tolerance, -1e3 * deepest);
+  EXPECT_LT(max_speed, scale);
+  EXPECT_LT(error / std::max(steps, 1L), tolerance);
+  EXPECT_GT(deepest, -r);
+}
+
+using scene::SolverKind;
+INSTANTIATE_TEST_SUITE_P(
+    Matrix, StillTank,
+    ::testing::Values(
+        // Each radius, a square and a long narrow tank, walls one and two supports thick.
+        Case{0.0025, 16, 12, 16, 1, SolverKind::dfsph, 0},
+        Case{0.0025, 30, 6, 16, 2, SolverKind::dfsph, 0},
+        Case{0.005, 16, 12, 16, 2, SolverKind::dfsph, 0},
+        Case{0.005, 30, 6, 16, 1, SolverKind::dfsph, 0},
+        Case{0.01, 16, 12, 16, 1, SolverKind::dfsph, 0},
+        Case{0.01, 30, 6, 16, 2, SolverKind::dfsph, 0},
+        Case{0.025, 16, 12, 16, 2, SolverKind::dfsph, 0},
+        Case{0.025, 30, 6, 16, 1, SolverKind::dfsph, 0},
+        // A far larger max_time_step: the gravity bound holds the step.
+        Case{0.0025, 16, 12, 16, 1, SolverKind::dfsph, 1.0},
+        Case{0.025, 16, 12, 16, 2, SolverKind::dfsph, 1.0},
+        // WCSPH at the smallest and largest radius.
+        Case{0.0025, 16, 12, 16, 2, SolverKind::wcsph, 0},
+        Case{0.025, 30, 6, 16, 1, SolverKind::wcsph, 1.0}),
+    [](const ::testing::TestParamInfo<Case> &info) {
+      std::string n = name(info.param);
+      std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(ch); }, '_');
+      return n;
+    });
+
+}  // namespace
+}  // namespace hydrolink
