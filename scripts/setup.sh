@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   libtinyxml2-dev
+  clang libclang-rt-14-dev libomp-dev  # the fuzz targets (.ci/run, README "Fuzzing")
 )
 
 missing=()
