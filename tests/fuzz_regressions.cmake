@@ -10,9 +10,11 @@ set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions)
 set(_fuzz_check ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake)
 set(_fuzz_bin $<TARGET_FILE:hydrolink>)
 
+# In sanitizer builds, fuzz_regressions/lsan.supp leaves out a leak inside ign-common.
 function(_fuzz_test name)
   add_test(NAME fuzz_regression.${name} COMMAND ${_fuzz_check} ${ARGN})
-  set_tests_properties(fuzz_regression.${name} PROPERTIES LABELS unit TIMEOUT 120)
+  set_tests_properties(fuzz_regression.${name} PROPERTIES LABELS unit TIMEOUT 120
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${_fuzz_dir}/lsan.supp")
 endfunction()
 
 file(GLOB _fuzz_worlds RELATIVE ${_fuzz_dir} CONFIGURE_DEPENDS
