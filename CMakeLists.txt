@@ -41,6 +41,7 @@ if(HYDROLINK_SANITIZE)
 endif()
 
 add_library(hydrolink_core STATIC
+  src/hydrolink/parameter.cpp
   src/hydrolink/scene/load_world.cpp
   src/hydrolink/scene/sdf_element.cpp
   src/hydrolink/scene/mesh_file.cpp
@@ -60,13 +61,16 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/cell_grid.cpp
   src/hydrolink/sph/neighbors.cpp
   src/hydrolink/sph/density.cpp
+  src/hydrolink/sph/model.cpp
+  src/hydrolink/sph/stage.cpp
+  src/hydrolink/sph/forces/registry.cpp
   src/hydrolink/sph/forces/viscosity.cpp
   src/hydrolink/sph/forces/xsph.cpp
+  src/hydrolink/sph/solvers/registry.cpp
   src/hydrolink/sph/solvers/pressure_solver.cpp
   src/hydrolink/sph/solvers/dfsph.cpp
   src/hydrolink/sph/solvers/wcsph.cpp
   src/hydrolink/sph/time_step.cpp
-  src/hydrolink/sph/boundary_impulse.cpp
   src/hydrolink/sph/simulation.cpp
   src/hydrolink/driver/build.cpp
   src/hydrolink/driver/run.cpp
@@ -94,7 +98,7 @@ target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12
 target_link_libraries(hydrolink_core PUBLIC ignition-transport11::ignition-transport11
   ignition-msgs8::ignition-msgs8)
 
-add_executable(hydrolink app/main.cpp app/info.cpp)
+add_executable(hydrolink app/main.cpp app/info.cpp app/parameters.cpp)
 target_link_libraries(hydrolink PRIVATE hydrolink_core CLI11::CLI11)
 set_target_properties(hydrolink PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

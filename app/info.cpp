@@ -1,6 +1,7 @@
 #include "info.hpp"
 
 #include "hydrolink/scene/sdf_element.hpp"
+#include "hydrolink/sph/solvers/registry.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -75,7 +76,6 @@ void print_moving_models(std::ostream &out, const driver::World &world) {
 
 void print_info(std::ostream &out, const driver::World &world) {
   const scene::WorldConfig &c = world.config;
-  const scene::SolverConfig &s = c.solver;
   const sph::FluidModel &m = world.fluid.model();
   fmt::print(out, "world '{}' ({})\n", c.name, c.file);
   fmt::print(out, "gravity                 {} {} {} m/s^2\n", c.gravity.x(), c.gravity.y(),
@@ -86,28 +86,26 @@ void print_info(std::ostream &out, const driver::World &world) {
   fmt::print(out, "boundary particles      {} (spacing {:.4g} m, {:.4g} m below the surfaces)\n",
              world.boundary.size(), world.boundary.walls().spacing(),
              world.boundary.walls().offset());
-  fmt::print(out, "parameters\n");
-  fmt::print(out, "  particle_radius       {} m (kernel support {} m)\n", s.particle_radius,
-             m.support());
-  fmt::print(out, "  solver                {}\n",
-             s.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph");
-  fmt::print(out, "  kernel                {}\n",
-             s.kernel == scene::KernelKind::cubic ? "cubic" : "wendland");
-  fmt::print(out, "  cfl                   {}\n", s.cfl);
-  fmt::print(out, "  max_time_step         {} s\n", s.max_time_step);
-  fmt::print(out, "  min_time_step         {} s\n", s.min_time_step);
-  fmt::print(out, "  max_density_error     {} %\n", s.max_density_error);
-  fmt::print(out, "  max_divergence_error  {} %\n", s.max_divergence_error);
-  fmt::print(out, "  max_iterations        {}\n", s.max_iterations);
-  fmt::print(out, "  xsph                  {}\n", s.xsph);
-  if (s.solver == scene::SolverKind::wcsph)
-    fmt::print(out, "  speed_of_sound        {} m/s{}\n", m.speed_of_sound,
-               s.speed_of_sound == 0.0 ? " (automatic)" : "");
+  fmt::print(out, "parameters (solver {}: {})\n", m.solver,
+             sph::pressure_solver(m.solver).doc);
+  for (const Parameter &p : sph::parameters_used(m.solver)) {
+    const std::string value = p.kind == Parameter::Kind::choice
+                                  ? c.parameters.choice(p)
+                                  : format_number(c.parameters.number(p));
+    fmt::print(out, "  {:<22}{}{}{}{}\n", p.name, value, p.unit.empty() ? "" : " ",
+               p.unit, c.parameters.given(p) ? "" : " (default)");
+  }
+  if (const std::string derived = world.fluid.solver().describe(); !derived.empty())
+    fmt::print(out, "  {}: {}\n", m.solver, derived);
+  fmt::print(out, "  kernel support        {} m\n", m.support());
+  std::string forces;
+  for (const auto &f : world.fluid.forces()) forces += (forces.empty() ? "" : ", ") + std::string(f->name());
+  fmt::print(out, "  forces                {}\n", forces.empty() ? "none" : forces);
   fmt::print(out, "  end_time              {} s\n", c.end_time);
   fmt::print(out, "  output rate           {} frames/s\n", c.output.rate);
   for (const scene::FluidPhase &f : c.fluids)
     fmt::print(out, "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s, {} block(s)\n",
-               f.name, f.density, f.viscosity, f.blocks.size());
+               f.name, f.density(), f.viscosity(), f.blocks.size());
   fmt::print(out, "static collisions       {}\n", c.static_collisions.size());
   for (std::size_t k = 0; k < c.static_collisions.size(); ++k) {
     const scene::Collision &col = c.static_collisions[k];

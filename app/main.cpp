@@ -1,13 +1,15 @@
-// The hydrolink command line: `run` simulates a world, `info` describes it.
+// The hydrolink command line: `run` simulates a world, `info` describes it, `parameters` prints
+// the parameter tables.
 // Exit codes: 0 success, 2 bad input, 3 the simulation diverged, 128 + the signal (130 for
 // SIGINT, 143 for SIGTERM) when a signal stopped the run (summary and checkpoint written).
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/driver/progress.hpp"
 #include "hydrolink/driver/run.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 #include "hydrolink/sph/time_step.hpp"
 #include "info.hpp"
+#include "parameters.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -62,7 +64,7 @@ int run_command(const RunArgs &args) {
   if (args.threads > 0) omp_set_num_threads(args.threads);
   const std::filesystem::path out(args.out);
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
-    throw scene::InputError(fmt::format("--out {}: exists and is not a directory", args.out));
+    throw InputError(fmt::format("--out {}: exists and is not a directory", args.out));
   const scene::WorldConfig config = scene::load_world(args.world);
   auto world = driver::build_world(config);
   for (const std::string &w : config.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -123,6 +125,9 @@ int main(int argc, char **argv) {
       app.add_subcommand("info", "Describe a world: particles, parameters, boundaries");
   info_cmd->add_option("world", info_world, "SDF world file")->required();
 
+  CLI::App *parameters_cmd = app.add_subcommand(
+      "parameters", "Print the parameter tables of every solver and force (Markdown)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {
@@ -132,10 +137,14 @@ int main(int argc, char **argv) {
   try {
     if (*run_cmd) return run_command(run);
     using namespace hydrolink;
+    if (*parameters_cmd) {
+      app::print_parameter_tables(std::cout);
+      return 0;
+    }
     auto world = driver::build_world(scene::load_world(info_world));
     app::print_info(std::cout, *world);
     return 0;
-  } catch (const hydrolink::scene::InputError &e) {
+  } catch (const hydrolink::InputError &e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   } catch (const hydrolink::sph::DivergenceError &e) {

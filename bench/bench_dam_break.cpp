@@ -1,12 +1,12 @@
 // Throughput of a whole simulation: runs a world in memory (no output) and prints fluid
 // particle-steps per second, simulated seconds per wall second, solver iterations, density
-// error and peak memory per particle.
+// error, peak memory per particle and the seconds of each stage.
 //   bench_dam_break WORLD [SECONDS [PUBLISH_RATE]]
 // SECONDS defaults to the world's <end_time>; PUBLISH_RATE (per wall-clock second) turns on the
 // gz-transport topics, to measure what publishing costs.
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/driver/run.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 
 #include <fmt/format.h>
@@ -36,6 +36,7 @@ int main(int argc, char **argv) {
     const double steps = static_cast<double>(t.steps);
     fmt::print("world                      {}\n", config.name);
     fmt::print("threads                    {}\n", omp_get_max_threads());
+    fmt::print("solver                     {}\n", world->fluid.solver().name());
     fmt::print("publishing                 {}\n",
                options.publish_rate > 0 ? fmt::format("{} per second", options.publish_rate)
                                         : std::string("off"));
@@ -47,15 +48,23 @@ int main(int argc, char **argv) {
     fmt::print("particle-steps per second  {:.3f} M\n", n * steps / t.wall_time / 1e6);
     fmt::print("simulated s per wall s     {:.4f}\n", t.sim_time / t.wall_time);
     fmt::print("coupling                   {:.2f} s, {:.1f} % of the wall time ({} moving links)\n",
-               world->exchange.coupling_seconds,
-               100.0 * world->exchange.coupling_seconds / t.wall_time, config.links.size());
+               world->exchange.coupling_seconds(),
+               100.0 * world->exchange.coupling_seconds() / t.wall_time, config.links.size());
     fmt::print("density iterations         {:.2f} per step\n", t.density_iterations / steps);
     fmt::print("divergence iterations      {:.2f} per step\n", t.divergence_iterations / steps);
     fmt::print("mean density error         {:.4f} %\n", 100.0 * t.density_error_sum / steps);
     fmt::print("peak memory                {:.0f} MiB, {:.0f} bytes per fluid particle\n",
                usage.ru_maxrss / 1024.0, usage.ru_maxrss * 1024.0 / n);
+    // Where the time goes; all but the output add up to the wall time.
+    double staged = 0.0;
+    fmt::print("stages (s, % of the wall time)\n");
+    for (const auto &[name, seconds] : driver::stage_times(*world, t)) {
+      fmt::print("  {:<24} {:8.3f} {:6.1f} %\n", name, seconds, 100.0 * seconds / t.wall_time);
+      if (name != "output") staged += seconds;
+    }
+    fmt::print("  {:<24} {:8.3f} {:6.1f} %\n", "sum", staged, 100.0 * staged / t.wall_time);
     return 0;
-  } catch (const scene::InputError &e) {
+  } catch (const InputError &e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   } catch (const std::exception &e) {

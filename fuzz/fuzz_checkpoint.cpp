@@ -9,7 +9,7 @@
 // target wraps the body in what a checkpoint of that world starts and ends with (magic, version,
 // the world file's hash; the trailing checksum), so that most inputs get past those checks into
 // the sections. 3: the body is the whole file as is, for the world that bit 2 picks.
-// scene::InputError is the expected outcome of a bad checkpoint (and sph::DivergenceError of a step
+// InputError is the expected outcome of a bad checkpoint (and sph::DivergenceError of a step
 // on a strange fluid); any other exception escapes and aborts.
 //
 // Seeds: HYDROLINK_FUZZ_WRITE_SEEDS=DIR fuzz_checkpoint writes, for each world, the body of a
@@ -22,7 +22,7 @@
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/driver/checkpoint.hpp"
 #include "hydrolink/io/vtk.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
@@ -40,7 +40,7 @@ using namespace hydrolink;
 
 // The checkpoint format of src/hydrolink/driver/checkpoint.cpp.
 constexpr std::string_view kMagic = "HYDROLINK-CHECKPOINT";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 constexpr std::size_t kHeader = kMagic.size() + sizeof(std::uint32_t) + sizeof(std::uint64_t);
 
 std::uint64_t fnv1a(const char *data, std::size_t n) {
@@ -136,7 +136,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   driver::World &world = *target.world;
   try {
     (void)driver::load_checkpoint(file, world);
-  } catch (const scene::InputError &e) {
+  } catch (const InputError &e) {
     hydrolink::fuzz::report(e.what());
     return 0;
   }

@@ -1,13 +1,13 @@
 // libFuzzer target: scene::read_mesh_file() on arbitrary mesh files. The first input byte picks
 // the extension (value % 3: .stl, .obj, .dae) and the scale ((value / 3) % 2: 1 1 1, or
-// -1 2 0.5, which also turns the surface inside out); the rest is the file. scene::InputError is
+// -1 2 0.5, which also turns the surface inside out); the rest is the file. InputError is
 // the expected outcome of bad input; any other exception escapes and aborts.
 //
 // ign-common's COLLADA loader still crashes on some well-formed but odd .dae files (see
 // docs/reliability.md#fuzzing); HYDROLINK_FUZZ_MESH_NO_DAE=1 skips .dae inputs (.ci/run).
 #include "fuzz_support.hpp"
 
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 
 #include <ignition/common/Console.hh>
@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   try {
     (void)hydrolink::scene::read_mesh_file(file.string(), scale);
     hydrolink::fuzz::report("accepted");
-  } catch (const hydrolink::scene::InputError &e) {
+  } catch (const hydrolink::InputError &e) {
     hydrolink::fuzz::report(e.what());
   }
   // ign-common caches every mesh by path for the life of the process: drop it, so that the next

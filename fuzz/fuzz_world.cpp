@@ -1,5 +1,5 @@
 // libFuzzer target: scene::load_world() on arbitrary world file text (SDF with the
-// hydrolink::Fluid plugin element). scene::InputError is the expected outcome of bad input; any
+// hydrolink::Fluid plugin element). InputError is the expected outcome of bad input; any
 // other exception escapes and aborts, as a crash would.
 //
 // The input is written to SCRATCH/world/world.sdf, where SCRATCH also links models/ (so the
@@ -7,7 +7,7 @@
 // for mesh collisions by relative path).
 #include "fuzz_support.hpp"
 
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 
 #include <ignition/common/Console.hh>
@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   hydrolink::fuzz::write_file(sandbox.file, data, size);
   try {
     (void)hydrolink::scene::load_world(sandbox.file.string());
-  } catch (const hydrolink::scene::InputError &e) {
+  } catch (const hydrolink::InputError &e) {
     hydrolink::fuzz::report(e.what());
     return 0;
   }

@@ -9,11 +9,11 @@
 namespace hydrolink {
 namespace {
 
-scene::WorldConfig open_block(scene::KernelKind kernel) {
+scene::WorldConfig open_block(const char *kernel) {
   scene::WorldConfig c;
   c.file = "test";
-  c.solver.particle_radius = 0.01;
-  c.solver.kernel = kernel;
+  c.parameters.set("particle_radius", 0.01);
+  c.parameters.set("kernel", kernel);
   scene::FluidPhase water;
   water.name = "water";
   water.blocks.push_back({{0, 0, 0}, {0.2, 0.2, 0.2}});
@@ -22,8 +22,8 @@ scene::WorldConfig open_block(scene::KernelKind kernel) {
 }
 
 TEST(Build, LatticeStartsAtRestDensity) {
-  for (const auto kernel : {scene::KernelKind::cubic, scene::KernelKind::wendland}) {
-    auto world = driver::build_world(open_block(kernel));
+  for (const std::string_view kernel : sph::kernel_names()) {
+    auto world = driver::build_world(open_block(std::string(kernel).c_str()));
     world->step(1e-9);  // computes densities, moves nothing
     const auto &p = world->fluid.particles();
     ASSERT_EQ(p.size(), 1000u);
@@ -34,13 +34,13 @@ TEST(Build, LatticeStartsAtRestDensity) {
       worst = std::max(worst, std::abs(p.density[i] / 1000.0 - 1.0));
     }
     std::printf("  %s: largest interior density deviation %.2e\n",
-                kernel == scene::KernelKind::cubic ? "cubic" : "wendland", worst);
+                std::string(kernel).c_str(), worst);
     EXPECT_LT(worst, 1e-5);
   }
 }
 
 TEST(Build, RemovesLatticePointsInsideStaticCollisions) {
-  scene::WorldConfig c = open_block(scene::KernelKind::cubic);
+  scene::WorldConfig c = open_block("cubic");
   scene::Collision box;
   box.name = "obstacle";
   box.pose.translation() = Eigen::Vector3d(0.1, 0.1, 0.1);
@@ -55,8 +55,8 @@ TEST(Build, RemovesLatticePointsInsideStaticCollisions) {
 }
 
 TEST(Build, PlaneIsSampledWhereTheFluidSpreads) {
-  scene::WorldConfig c = open_block(scene::KernelKind::cubic);
-  c.solver.particle_radius = 0.02;
+  scene::WorldConfig c = open_block("cubic");
+  c.parameters.set("particle_radius", 0.02);
   scene::Collision ground;
   ground.name = "ground";
   ground.shape = scene::Plane{{0, 0, 1}};

@@ -41,12 +41,14 @@ struct Draft {
 
 // A 0.1 x 0.1 x 0.05 m box (stable upright for both densities: its beam is twice its height)
 // released with its bottom on the water surface.
-Draft floating_box_draft(double density) {
+Draft floating_box_draft(double density, const char *solver = "dfsph") {
   const Eigen::Vector3d size(0.1, 0.1, 0.05);
   const std::string pose = fmt::format("0.1 0.1 {} 0 0 0", kTank.depth + size.z() / 2);
-  auto world = driver::build_world(testing::load_text_world(
+  scene::WorldConfig config = testing::load_text_world(
       testing::tank_world(kTank, testing::box_model("box", pose, size, density)),
-      fmt::format("floating_box_{}", density)));
+      fmt::format("floating_box_{}_{}", density, solver));
+  config.parameters.set("solver", solver);
+  auto world = driver::build_world(config);
   const double area = size.x() * size.y();
   const double draft = mean_after(*world, 1.0, 3.0, [&](const driver::World &w, const auto &s) {
     const double bottom = s.center_of_mass.z() - size.z() / 2;

@@ -5,7 +5,7 @@
 #include "body_worlds.hpp"
 
 #include "hydrolink/driver/checkpoint.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -118,7 +118,7 @@ TEST_F(Checkpoint, RefusesAnotherWorldAndADamagedFile) {
   try {
     driver::load_checkpoint(checkpoint, *other);
     ADD_FAILURE() << "accepted a checkpoint of another world";
-  } catch (const scene::InputError &e) {
+  } catch (const InputError &e) {
     std::printf("  other world: %s\n", e.what());
     EXPECT_NE(std::string(e.what()).find("another world"), std::string::npos) << e.what();
   }
@@ -131,12 +131,12 @@ TEST_F(Checkpoint, RefusesAnotherWorldAndADamagedFile) {
   try {
     driver::load_checkpoint(damaged, *same);
     ADD_FAILURE() << "accepted a damaged checkpoint";
-  } catch (const scene::InputError &e) {
+  } catch (const InputError &e) {
     std::printf("  damaged: %s\n", e.what());
     EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
   }
   std::ofstream(damaged, std::ios::binary) << bytes.substr(0, 100);
-  EXPECT_THROW(driver::load_checkpoint(damaged, *same), scene::InputError);
+  EXPECT_THROW(driver::load_checkpoint(damaged, *same), InputError);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include "hydrolink/control/controllers.hpp"
 #include "hydrolink/control/travelling_wave.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -118,7 +118,7 @@ void expect_refused(const std::string &plugin, const std::string &name,
   try {
     control::Controllers controllers(c);
     FAIL() << "accepted " << plugin;
-  } catch (const scene::InputError &e) {
+  } catch (const InputError &e) {
     const std::string what = e.what();
     std::cout << what << "\n";
     EXPECT_NE(what.find(name + ".sdf:"), std::string::npos) << what;

@@ -41,12 +41,13 @@ double interpolate(const std::vector<Point> &curve, double T) {
   return curve.back().Z;
 }
 
-TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
-  const scene::WorldConfig config = testing::test_world("martin_moyce.sdf");
+void expect_front_follows_martin_moyce(const char *solver) {
+  scene::WorldConfig config = testing::test_world("martin_moyce.sdf");
+  config.parameters.set("solver", solver);
   const double a = config.fluids[0].blocks[0].max.x() - config.fluids[0].blocks[0].min.x();
   const double back_wall = config.fluids[0].blocks[0].min.x();
   const double time_scale = std::sqrt(2.0 * config.gravity.norm() / a);  // T = t sqrt(2 g / a)
-  const double r = config.solver.particle_radius;
+  const double r = config.particle_radius();
   auto world = driver::build_world(config);
 
   std::vector<Point> simulated{{0.0, 1.0}};
@@ -57,20 +58,22 @@ TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
   };
   testing::run_in_memory(*world, 3.2 / time_scale, observe);
 
-  std::ofstream csv("dam_break_front.csv");
+  std::ofstream csv(std::string("dam_break_front_") + solver + ".csv");
   csv << "T,Z\n";
   for (const Point &p : simulated) csv << p.T << "," << p.Z << "\n";
   int checked = 0;
   for (const Point &e : experiment()) {
     if (e.T > 3.0) continue;
     const double z = interpolate(simulated, e.T);
-    std::printf("  T = %.3f: front Z = %.3f, experiment %.3f, error %+.1f %%\n", e.T, z, e.Z,
-                100.0 * (z - e.Z) / e.Z);
+    std::printf("  %s, T = %.3f: front Z = %.3f, experiment %.3f, error %+.1f %%\n", solver, e.T,
+                z, e.Z, 100.0 * (z - e.Z) / e.Z);
     EXPECT_NEAR(z, e.Z, 0.1 * e.Z) << "T = " << e.T;
     ++checked;
   }
   EXPECT_GE(checked, 4);
 }
+
+TEST(DamBreak, SurgeFrontFollowsMartinMoyce) { expect_front_follows_martin_moyce("dfsph"); }
 
 }  // namespace
 }  // namespace hydrolink

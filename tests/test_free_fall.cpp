@@ -1,6 +1,7 @@
-// A blob of fluid in free fall with no boundary: every internal force (pressure, viscosity,
-// XSPH) comes in equal and opposite pairs, so the total momentum must be M g t exactly, up to
-// single-precision round-off.
+// A blob of fluid in free fall with no boundary, for every registered pressure solver: every
+// internal force (pressure, viscosity, XSPH) comes in equal and opposite pairs, so the total
+// momentum must be M g t exactly, up to single-precision round-off.
+#include "hydrolink/sph/solvers/registry.hpp"
 #include "validation_support.hpp"
 
 #include <gtest/gtest.h>
@@ -11,9 +12,9 @@ namespace hydrolink {
 namespace {
 
 TEST(FreeFall, MomentumIsMgt) {
-  for (const auto solver : {scene::SolverKind::dfsph, scene::SolverKind::wcsph}) {
+  for (const sph::PressureSolverEntry &solver : sph::pressure_solvers()) {
     scene::WorldConfig config = testing::test_world("free_fall.sdf");
-    config.solver.solver = solver;
+    config.parameters.set("solver", std::string(solver.name));
     auto world = driver::build_world(config);
     const auto &p = world->fluid.particles();
     double mass = 0.0;
@@ -27,7 +28,7 @@ TEST(FreeFall, MomentumIsMgt) {
     };
     const auto totals = testing::run_in_memory(*world, 0.2, observe);
     std::printf("  %s: %zu steps, largest relative momentum error %.3g\n",
-                solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph", totals.steps, worst);
+                std::string(solver.name).c_str(), totals.steps, worst);
     EXPECT_LT(worst, 1e-4);
   }
 }

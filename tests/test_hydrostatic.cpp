@@ -27,13 +27,13 @@ struct Measured {
 // Probes: depths below the free surface, each a one-diameter-thick layer.
 const std::vector<double> kProbeDepths = {0.04, 0.08, 0.12, 0.16, 0.19};
 
-Measured settle(scene::SolverKind solver, double end_time) {
+Measured settle(const char *solver, double end_time) {
   scene::WorldConfig config = testing::test_world("hydrostatic_tank.sdf");
-  config.solver.solver = solver;
+  config.parameters.set("solver", solver);
   auto world = driver::build_world(config);
   const Tank tank;
-  const double g = config.gravity.norm(), rho0 = config.fluids[0].density;
-  const double r = config.solver.particle_radius, h = 4.0 * r;
+  const double g = config.gravity.norm(), rho0 = config.fluids[0].density();
+  const double r = config.particle_radius(), h = 4.0 * r;
   const auto &p = world->fluid.particles();
   const double offset = world->boundary.walls().offset();
   // Free surface at rest: the fluid's volume at rest density over the tank's area.
@@ -94,7 +94,7 @@ void expect_at_rest(const Measured &m, double density_error, double pressure_err
 }
 
 TEST(Hydrostatic, DfsphSettlesToRhoGH) {
-  expect_at_rest(settle(scene::SolverKind::dfsph, 1.2), 0.001, 0.05);
+  expect_at_rest(settle("dfsph", 1.2), 0.001, 0.05);
 }
 
 // WCSPH is compressible by design: the Tait equation with c = 10 x the free-fall speed over the
@@ -102,7 +102,7 @@ TEST(Hydrostatic, DfsphSettlesToRhoGH) {
 // average, and acoustic waves (period 4 H / c = 0.044 s) ring through the column; pressure is
 // averaged over the last 0.3 s, about seven periods, so it is held to 8 % and density to 0.5 %.
 TEST(Hydrostatic, WcsphSettlesToRhoGH) {
-  expect_at_rest(settle(scene::SolverKind::wcsph, 0.6), 0.005, 0.08);
+  expect_at_rest(settle("wcsph", 0.6), 0.005, 0.08);
 }
 
 }  // namespace

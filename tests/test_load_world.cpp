@@ -1,6 +1,9 @@
 // load_world(): values, defaults and poses of valid worlds, and located errors for bad ones.
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
+#include "hydrolink/sph/forces/xsph.hpp"
+#include "hydrolink/sph/solvers/dfsph.hpp"
+#include "hydrolink/sph/solvers/wcsph.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 
 #include <gtest/gtest.h>
@@ -111,6 +114,7 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
       "      <max_iterations>50</max_iterations>\n"
       "      <xsph>0</xsph>\n"
       "      <speed_of_sound>30</speed_of_sound>\n"
+      "      <tait_exponent>1</tait_exponent>\n"
       "      <end_time>2.5</end_time>\n"
       "      <fluid name=\"water\">\n"
       "        <density>998</density>\n"
@@ -130,18 +134,19 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
   EXPECT_EQ(c.file, path);
   EXPECT_EQ(c.name, "test");
   EXPECT_EQ(c.gravity, Vec3(0, 1, -3.7));
-  EXPECT_DOUBLE_EQ(c.solver.particle_radius, 0.0125);
-  EXPECT_EQ(c.solver.solver, SolverKind::wcsph);
-  EXPECT_EQ(c.solver.kernel, KernelKind::wendland);
-  EXPECT_DOUBLE_EQ(c.solver.cfl, 0.25);
-  EXPECT_DOUBLE_EQ(c.solver.max_time_step, 0.002);
-  EXPECT_DOUBLE_EQ(c.solver.min_time_step, 1e-6);
-  EXPECT_DOUBLE_EQ(c.solver.max_density_error, 0.05);
-  EXPECT_DOUBLE_EQ(c.solver.max_divergence_error, 0.2);
-  EXPECT_EQ(c.solver.max_iterations, 50);
-  EXPECT_DOUBLE_EQ(c.solver.xsph, 0.0);
-  EXPECT_DOUBLE_EQ(c.solver.speed_of_sound, 30.0);
-  EXPECT_DOUBLE_EQ(c.solver.tait_exponent, 7.0);
+  const ParameterValues &v = c.parameters;
+  EXPECT_DOUBLE_EQ(c.particle_radius(), 0.0125);
+  EXPECT_EQ(v.choice(sph::kSolver), "wcsph");
+  EXPECT_EQ(v.choice(sph::kKernel), "wendland");
+  EXPECT_DOUBLE_EQ(v.number(sph::kCfl), 0.25);
+  EXPECT_DOUBLE_EQ(v.number(sph::kMaxTimeStep), 0.002);
+  EXPECT_DOUBLE_EQ(v.number(sph::kMinTimeStep), 1e-6);
+  EXPECT_DOUBLE_EQ(v.number(sph::kMaxDensityError), 0.05);
+  EXPECT_DOUBLE_EQ(v.number(sph::Dfsph::kMaxDivergenceError), 0.2);
+  EXPECT_EQ(v.number(sph::kMaxIterations), 50);
+  EXPECT_DOUBLE_EQ(v.number(sph::Xsph::kCoefficient), 0.0);
+  EXPECT_DOUBLE_EQ(v.number(sph::Wcsph::kSpeedOfSound), 30.0);
+  EXPECT_DOUBLE_EQ(v.number(sph::Wcsph::kTaitExponent), 1.0);
   EXPECT_DOUBLE_EQ(c.end_time, 2.5);
   EXPECT_DOUBLE_EQ(c.output.rate, 60.0);
   EXPECT_TRUE(c.output.vtk);
@@ -149,8 +154,8 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
   EXPECT_DOUBLE_EQ(c.transport.rate, 10.0);
   ASSERT_EQ(c.fluids.size(), 2u);
   EXPECT_EQ(c.fluids[0].name, "water");
-  EXPECT_DOUBLE_EQ(c.fluids[0].density, 998.0);
-  EXPECT_DOUBLE_EQ(c.fluids[0].viscosity, 0.0);
+  EXPECT_DOUBLE_EQ(c.fluids[0].density(), 998.0);
+  EXPECT_DOUBLE_EQ(c.fluids[0].viscosity(), 0.0);
   ASSERT_EQ(c.fluids[0].blocks.size(), 2u);
   EXPECT_EQ(c.fluids[0].blocks[0].min, Vec3(0, 0, 0));
   EXPECT_EQ(c.fluids[0].blocks[0].max, Vec3(0.1, 0.2, 0.3));
@@ -158,34 +163,43 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
   EXPECT_EQ(c.fluids[0].blocks[0].location,
             path + ":" + std::to_string(line_of(text, "<block><min>0 0 0")));
   EXPECT_EQ(c.fluids[1].name, "oil");
-  EXPECT_DOUBLE_EQ(c.fluids[1].density, 900.0);
-  EXPECT_DOUBLE_EQ(c.fluids[1].viscosity, 1e-6);
+  EXPECT_DOUBLE_EQ(c.fluids[1].density(), 900.0);
+  EXPECT_DOUBLE_EQ(c.fluids[1].viscosity(), 1e-6);
   EXPECT_TRUE(c.static_collisions.empty());
-  EXPECT_TRUE(c.warnings.empty());
+  // The parameters of the implicit solvers, given for WCSPH.
+  ASSERT_EQ(c.warnings.size(), 3u);
+  for (const char *name : {"max_density_error", "max_divergence_error", "max_iterations"})
+    EXPECT_TRUE(std::any_of(c.warnings.begin(), c.warnings.end(), [&](const std::string &w) {
+      return w.find(path + ":" + std::to_string(line_of(text, std::string("<") + name + ">")) +
+                    ": <" + name + ">: not a parameter of solver wcsph; ignored") !=
+             std::string::npos;
+    })) << name;
 }
 
 TEST_F(LoadWorld, AppliesDefaults) {
   const WorldConfig c = load_world(write(world(kRadius + kFluid)));
-  const SolverConfig s;
+  const ParameterValues &v = c.parameters;
   EXPECT_EQ(c.gravity, Vec3(0, 0, -9.8));  // SDF's default
-  EXPECT_EQ(c.solver.solver, SolverKind::dfsph);
-  EXPECT_EQ(c.solver.kernel, KernelKind::cubic);
-  EXPECT_DOUBLE_EQ(c.solver.cfl, 0.4);
-  EXPECT_DOUBLE_EQ(c.solver.max_time_step, 0.005);
-  EXPECT_DOUBLE_EQ(c.solver.min_time_step, 1e-5);
-  EXPECT_DOUBLE_EQ(c.solver.max_density_error, 0.01);
-  EXPECT_DOUBLE_EQ(c.solver.max_divergence_error, 0.1);
-  EXPECT_EQ(c.solver.max_iterations, 100);
-  EXPECT_DOUBLE_EQ(c.solver.xsph, 0.05);
-  EXPECT_DOUBLE_EQ(c.solver.speed_of_sound, 0.0);
+  EXPECT_EQ(v.choice(sph::kSolver), "dfsph");
+  EXPECT_EQ(v.choice(sph::kKernel), "cubic");
+  EXPECT_DOUBLE_EQ(v.number(sph::kCfl), 0.4);
+  EXPECT_DOUBLE_EQ(v.number(sph::kMaxTimeStep), 0.005);
+  EXPECT_DOUBLE_EQ(v.number(sph::kMinTimeStep), 1e-5);
+  EXPECT_DOUBLE_EQ(v.number(sph::kMaxDensityError), 0.01);
+  EXPECT_DOUBLE_EQ(v.number(sph::Dfsph::kMaxDivergenceError), 0.1);
+  EXPECT_EQ(v.number(sph::kMaxIterations), 100);
+  EXPECT_DOUBLE_EQ(v.number(sph::Xsph::kCoefficient), 0.05);
+  EXPECT_DOUBLE_EQ(v.number(sph::Wcsph::kSpeedOfSound), 0.0);
+  EXPECT_DOUBLE_EQ(v.number(sph::Wcsph::kTaitExponent), 7.0);
+  EXPECT_FALSE(v.given(sph::kCfl));
   EXPECT_DOUBLE_EQ(c.end_time, 1.0);
   EXPECT_DOUBLE_EQ(c.output.rate, 25.0);
   EXPECT_TRUE(c.output.vtk);
   EXPECT_FALSE(c.output.bgeo);
   EXPECT_DOUBLE_EQ(c.transport.rate, 0.0);
   ASSERT_EQ(c.fluids.size(), 1u);
-  EXPECT_DOUBLE_EQ(c.fluids[0].density, 1000.0);
-  EXPECT_DOUBLE_EQ(c.fluids[0].viscosity, 1e-6);
+  EXPECT_DOUBLE_EQ(c.fluids[0].density(), 1000.0);
+  EXPECT_DOUBLE_EQ(c.fluids[0].viscosity(), 1e-6);
 }
 
 TEST_F(LoadWorld, ToleratesWhitespaceCommentsAndPlusSigns) {
@@ -194,9 +208,9 @@ TEST_F(LoadWorld, ToleratesWhitespaceCommentsAndPlusSigns) {
                              "      <particle_radius>\n  +0.01 \n</particle_radius>\n"
                              "      <solver> wcsph </solver>\n" +
                              kFluid)));
-  EXPECT_DOUBLE_EQ(c.solver.particle_radius, 0.01);
-  EXPECT_EQ(c.solver.solver, SolverKind::wcsph);
-  EXPECT_DOUBLE_EQ(c.solver.cfl, 0.4);
+  EXPECT_DOUBLE_EQ(c.particle_radius(), 0.01);
+  EXPECT_EQ(c.parameters.choice(sph::kSolver), "wcsph");
+  EXPECT_DOUBLE_EQ(c.parameters.number(sph::kCfl), 0.4);
 }
 
 TEST_F(LoadWorld, ComposesModelLinkAndCollisionPoses) {
@@ -377,6 +391,33 @@ TEST_F(LoadWorld, NegativeParticleRadius) {
 TEST_F(LoadWorld, UnknownSolver) {
   expect_error(world(kRadius + "      <solver>sph2000</solver>\n" + kFluid), "solver", "<solver>",
                "'sph2000' (expected dfsph or wcsph)");
+}
+
+// Every declared parameter, of the plugin and of <fluid>, is checked as its table says: a
+// value of the wrong type, one out of range, and a misspelt name are each refused naming the
+// element, its line and (for the misspelling) the parameter meant.
+TEST_F(LoadWorld, EveryDeclaredParameterIsChecked) {
+  const auto check = [&](const Parameter &p, bool in_fluid) {
+    const std::string name(p.name);
+    const auto with = [&](const std::string &element) {
+      const std::string radius = name == "particle_radius" ? "" : kRadius;
+      if (!in_fluid) return world(radius + "      " + element + "\n" + kFluid);
+      return world(kRadius + "      <fluid name=\"water\">\n        " + element +
+                   "\n        <block><min>0 0 0</min><max>0.1 0.2 0.3</max></block>\n"
+                   "      </fluid>\n");
+    };
+    const std::string bad_type = "<" + name + ">abc</" + name + ">";
+    expect_error(with(bad_type), name, bad_type,
+                 p.kind == Parameter::Kind::choice ? "unknown value 'abc'" : "abc");
+    if (p.kind != Parameter::Kind::choice && std::isfinite(p.range.lo)) {
+      const std::string low = "<" + name + ">" + format_number(p.range.lo - 1) + "</" + name + ">";
+      expect_error(with(low), name, low, p.range.text());
+    }
+    const std::string typo = "<" + name + "x>1</" + name + "x>";
+    expect_error(with(typo), name + "x", typo, "did you mean <" + name + ">?");
+  };
+  for (const Parameter &p : sph::plugin_parameters()) check(p, false);
+  for (const Parameter &p : sph::kMaterialParameters) check(p, true);
 }
 
 TEST_F(LoadWorld, UnknownKernel) {

@@ -3,7 +3,7 @@
 // on them: surface sampling, erosion and signed distances.
 #include "hydrolink/boundary/mesh_shape.hpp"
 #include "hydrolink/boundary/sampling.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 
 #include <gtest/gtest.h>
@@ -136,7 +136,7 @@ double nearest(const std::vector<Vec3> &points, const Vec3 &p, std::size_t skip 
 std::string error_of(const std::string &path, const Vec3 &scale = Vec3::Ones()) {
   try {
     scene::read_mesh_file(path, scale);
-  } catch (const scene::InputError &e) {
+  } catch (const InputError &e) {
     return e.what();
   }
   return "no error";

@@ -9,6 +9,7 @@
 // Akinci layers read light (docs/reliability.md). Walls half a support thick blow up in the
 // first step (the energy check catches it); they are left out until that is fixed.
 #include "body_worlds.hpp"
+#include "hydrolink/sph/solvers/jacobi.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,13 +24,13 @@ struct Case {
   double radius;             // m
   int nx, ny, nz;            // water block, in particle diameters
   double wall;               // wall thickness, in kernel supports (4 r)
-  scene::SolverKind solver;
+  const char *solver;
   double max_time_step;      // s; 0: the default
 };
 
 std::string name(const Case &c) {
   return fmt::format("r{}mm_{}x{}x{}_wall{}_{}{}", c.radius * 1e3, c.nx, c.ny, c.nz, c.wall,
-                     c.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph",
+                     c.solver,
                      c.max_time_step > 0 ? "_dt" + std::to_string(c.max_time_step) : "");
 }
 
@@ -56,7 +57,7 @@ std::string still_tank(const Case &c) {
       box("x_max", lx + w / 2, ly / 2, h / 2, w, ly + 2 * w, h),
       box("y_min", lx / 2, -w / 2, h / 2, lx, w, h),
       box("y_max", lx / 2, ly + w / 2, h / 2, lx, w, h), c.radius,
-      c.solver == scene::SolverKind::dfsph ? "dfsph" : "wcsph",
+      c.solver,
       c.max_time_step > 0 ? fmt::format("<max_time_step>{}</max_time_step>", c.max_time_step)
                           : "",
       lx, ly, depth);
@@ -89,9 +90,10 @@ TEST_P(StillTank, StaysStableAndInside) {
   };
   testing::run_in_memory(*world, end, observe);
   const double scale = std::sqrt(2.0 * g * c.nz * d), rms = std::sqrt(sum_v2 / std::max(samples, 1L));
-  const double tolerance = c.solver == scene::SolverKind::dfsph
-                               ? config.solver.max_density_error / 100.0
-                               : 0.005;  // WCSPH: g h / c^2 at the floor, see test_hydrostatic
+  // DFSPH: its tolerance. WCSPH: g h / c^2 at the floor, see test_hydrostatic.
+  const double tolerance = std::string_view(c.solver) == "wcsph"
+                               ? 0.005
+                               : config.parameters.number(sph::kMaxDensityError) / 100.0;
   std::printf(
       "  %s: %zu particles; after %.1f s: max speed %.3f m/s (bound %.3f), rms %.4f m/s; "
       "mean density error %.4f %% (bound %.4f %%); deepest centre %.2f mm into a wall\n",
@@ -102,25 +104,24 @@ TEST_P(StillTank, StaysStableAndInside) {
   EXPECT_GT(deepest, -r);
 }
 
-using scene::SolverKind;
 INSTANTIATE_TEST_SUITE_P(
     Matrix, StillTank,
     ::testing::Values(
         // Each radius, a square and a long narrow tank, walls one and two supports thick.
-        Case{0.0025, 16, 12, 16, 1, SolverKind::dfsph, 0},
-        Case{0.0025, 30, 6, 16, 2, SolverKind::dfsph, 0},
-        Case{0.005, 16, 12, 16, 2, SolverKind::dfsph, 0},
-        Case{0.005, 30, 6, 16, 1, SolverKind::dfsph, 0},
-        Case{0.01, 16, 12, 16, 1, SolverKind::dfsph, 0},
-        Case{0.01, 30, 6, 16, 2, SolverKind::dfsph, 0},
-        Case{0.025, 16, 12, 16, 2, SolverKind::dfsph, 0},
-        Case{0.025, 30, 6, 16, 1, SolverKind::dfsph, 0},
+        Case{0.0025, 16, 12, 16, 1, "dfsph", 0},
+        Case{0.0025, 30, 6, 16, 2, "dfsph", 0},
+        Case{0.005, 16, 12, 16, 2, "dfsph", 0},
+        Case{0.005, 30, 6, 16, 1, "dfsph", 0},
+        Case{0.01, 16, 12, 16, 1, "dfsph", 0},
+        Case{0.01, 30, 6, 16, 2, "dfsph", 0},
+        Case{0.025, 16, 12, 16, 2, "dfsph", 0},
+        Case{0.025, 30, 6, 16, 1, "dfsph", 0},
         // A far larger max_time_step: the gravity bound holds the step.
-        Case{0.0025, 16, 12, 16, 1, SolverKind::dfsph, 1.0},
-        Case{0.025, 16, 12, 16, 2, SolverKind::dfsph, 1.0},
+        Case{0.0025, 16, 12, 16, 1, "dfsph", 1.0},
+        Case{0.025, 16, 12, 16, 2, "dfsph", 1.0},
         // WCSPH at the smallest and largest radius.
-        Case{0.0025, 16, 12, 16, 2, SolverKind::wcsph, 0},
-        Case{0.025, 30, 6, 16, 1, SolverKind::wcsph, 1.0}),
+        Case{0.0025, 16, 12, 16, 2, "wcsph", 0},
+        Case{0.025, 30, 6, 16, 1, "wcsph", 1.0}),
     [](const ::testing::TestParamInfo<Case> &info) {
       std::string n = name(info.param);
       std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(ch); }, '_');

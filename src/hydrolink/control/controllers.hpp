@@ -13,7 +13,7 @@ namespace hydrolink::control {
 
 class Controllers {
  public:
-  // Throws scene::InputError, at the plugin element, for an unknown hydrolink plugin, bad
+  // Throws InputError, at the plugin element, for an unknown hydrolink plugin, bad
   // parameters or a second controller on one model.
   explicit Controllers(const scene::WorldConfig &config);
 

@@ -46,18 +46,18 @@ std::unique_ptr<Controller> make_travelling_wave(const scene::PluginElement &ele
   element.expect_children(
       {"amplitude", "frequency", "wave_number", "bias", "start_time", "ramp_time", "kp", "kd"});
   TravellingWaveParams p;
-  const auto read = [&](const char *name, double &value, const scene::Range &range) {
+  const auto read = [&](const char *name, double &value, const Range &range) {
     if (const auto e = element.child(name)) value = e->to_double(range);
   };
-  const scene::Range any{-scene::kInf, scene::kInf, false, false};
-  read("amplitude", p.amplitude, scene::kNonNegative);
-  read("frequency", p.frequency, scene::kPositive);
+  const Range any{-kInf, kInf, false, false};
+  read("amplitude", p.amplitude, kNonNegative);
+  read("frequency", p.frequency, kPositive);
   read("wave_number", p.wave_number, any);
   read("bias", p.bias, any);
-  read("start_time", p.start_time, scene::kNonNegative);
-  read("ramp_time", p.ramp_time, scene::kNonNegative);
-  read("kp", p.gains.kp, scene::kPositive);
-  read("kd", p.gains.kd, scene::kNonNegative);
+  read("start_time", p.start_time, kNonNegative);
+  read("ramp_time", p.ramp_time, kNonNegative);
+  read("kp", p.gains.kp, kPositive);
+  read("kd", p.gains.kd, kNonNegative);
   if (joints == 0)
     element.fail("the model has no revolute, continuous or prismatic joint to drive");
   return std::make_unique<TravellingWave>(p, joints);

@@ -45,7 +45,8 @@ const sph::StepStats &exchange(sph::Simulation &fluid, boundary::BoundarySet &bo
   for (std::size_t k = 0; k < state.links.size(); ++k)
     state.wrenches[k] = wrench_of(impulses[k + 1], state.links[k].center_of_mass, stats.dt);
   if (side.rigid) advance_rigid(side, stats.dt, state);
-  state.coupling_seconds += seconds(start, fluid_start) + seconds(fluid_end, Clock::now());
+  state.boundary_seconds += seconds(start, fluid_start);
+  state.rigid_seconds += seconds(fluid_end, Clock::now());
   return stats;
 }
 

@@ -21,9 +21,10 @@ struct ExchangeState {
   std::vector<rigid::JointState> joints;
   std::vector<control::JointCommand> commands;
   std::vector<double> efforts;
-  // Wall-clock seconds spent outside the fluid step, over all exchanges: reading link states,
-  // placing their boundary particles, wrenches, control, rigid sub-steps.
-  double coupling_seconds = 0.0;
+  // Wall-clock seconds spent outside the fluid step, over all exchanges: reading link states
+  // and placing their boundary particles; wrenches, control and rigid sub-steps.
+  double boundary_seconds = 0.0, rigid_seconds = 0.0;
+  double coupling_seconds() const { return boundary_seconds + rigid_seconds; }
 };
 
 // The moving side of a world; rigid is null when no model moves.

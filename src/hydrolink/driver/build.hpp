@@ -34,7 +34,7 @@ inline constexpr double kBoundarySpacing = 0.8;
 
 sph::FluidModel make_fluid_model(const scene::WorldConfig &config);
 
-// Throws scene::InputError when the configuration cannot be run (e.g. no fluid particle left).
+// Throws InputError when the configuration cannot be run (e.g. no fluid particle left).
 std::unique_ptr<World> build_world(const scene::WorldConfig &config);
 
 }  // namespace hydrolink::driver

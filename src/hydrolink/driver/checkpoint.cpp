@@ -1,7 +1,7 @@
 #include "hydrolink/driver/checkpoint.hpp"
 
 #include "hydrolink/io/atomic_file.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
 
@@ -17,7 +17,15 @@ namespace hydrolink::driver {
 namespace {
 
 constexpr std::string_view kMagic = "HYDROLINK-CHECKPOINT";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+
+// The sections in file order, with the version of each one's content.
+struct Section {
+  char tag[5];
+  std::uint32_t version;
+};
+constexpr Section kClock{"CLCK", 1}, kParticles{"PART", 2}, kStages{"STGE", 1},
+    kWalls{"WALL", 1}, kRigidInputs{"RIGD", 1}, kRunPosition{"RUNP", 1};
 
 std::uint64_t fnv1a(const char *data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -28,7 +36,7 @@ std::uint64_t fnv1a(const char *data, std::size_t n) {
 
 std::string read_file(const std::filesystem::path &file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw scene::InputError(file.string() + ": cannot read the file");
+  if (!in) throw InputError(file.string() + ": cannot read the file");
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
@@ -43,6 +51,10 @@ class Writer {
   void put(const T &value) {
     static_assert(std::is_trivially_copyable_v<T>);
     bytes_.append(reinterpret_cast<const char *>(&value), sizeof(T));
+  }
+  void begin(const Section &s) {
+    bytes_.append(s.tag, 4);
+    put(s.version);
   }
   template <class T>
   void put(const std::vector<T> &values) {
@@ -64,13 +76,22 @@ class Reader {
   Reader(std::string bytes, std::string file) : bytes_(std::move(bytes)), file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string &why) const {
-    throw scene::InputError(file_ + ": not a usable checkpoint: " + why);
+    throw InputError(file_ + ": not a usable checkpoint: " + why);
   }
   void take(void *out, std::size_t n) {
     if (n > bytes_.size() - at_) fail("it ends early (truncated?)");
     if (n == 0) return;  // out may be an empty vector's null data()
     std::memcpy(out, bytes_.data() + at_, n);
     at_ += n;
+  }
+  void begin(const Section &s) {
+    std::string tag(4, '\0');
+    take(tag.data(), tag.size());
+    if (tag != std::string_view(s.tag, 4))
+      fail(fmt::format("section '{}' expected, found '{}'", s.tag, tag));
+    if (const auto version = get<std::uint32_t>(); version != s.version)
+      fail(fmt::format("section {} has version {} (this hydrolink reads {})", s.tag, version,
+                       s.version));
   }
   template <class T>
   T get() {
@@ -115,13 +136,23 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   w.put(kVersion);
   w.put(world_hash(world));
   const sph::Simulation::Clock clock = world.fluid.clock();
+  w.begin(kClock);
   w.put(clock.time), w.put(clock.dt), w.put(static_cast<std::uint64_t>(clock.steps));
+  w.begin(kParticles);
   std::apply([&](const auto &...array) { (w.put(array), ...); }, world.fluid.particles().arrays());
+  w.begin(kStages);
+  for (const sph::Stage *stage : world.fluid.stages()) {
+    w.put(static_cast<std::uint64_t>(stage->state().size()));
+    for (const std::vector<float> &array : stage->state()) w.put(array);
+  }
   const boundary::StaticBoundary::State walls = world.boundary.walls().state();
+  w.begin(kWalls);
   w.put(walls.x), w.put(walls.volume), w.put(walls.count);
   w.put(static_cast<std::uint64_t>(walls.sampled.size()));
   for (const auto &tiles : walls.sampled) w.put(tiles);
+  w.begin(kRigidInputs);
   w.put(position.rigid_inputs.entries());
+  w.begin(kRunPosition);
   w.put(position.frames), w.put(position.impulse), w.put(position.interval);
   const std::string bytes = w.finish();
   std::filesystem::create_directories(file.parent_path());
@@ -140,9 +171,11 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
     r.fail("it was written for another world (or the world file " + world.config.file +
            " has changed since)");
   sph::Simulation::Clock clock;
+  r.begin(kClock);
   clock.time = r.get<double>(), clock.dt = r.get<float>();
   clock.steps = r.get<std::uint64_t>();
   sph::FluidParticles particles;
+  r.begin(kParticles);
   std::apply([&](auto &...array) { (r.get(array), ...); }, particles.arrays());
   std::apply(
       [&](const auto &...array) {
@@ -161,13 +194,29 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
       r.fail("particle ids are not 0 .. n - 1, each once");
     seen[id] = true;
   }
+  // Each stage's arrays: as many as the stage has, each empty (not used yet) or one per particle.
+  r.begin(kStages);
+  std::vector<std::vector<std::vector<float>>> stage_states;
+  for (const sph::Stage *stage : world.fluid.stages()) {
+    if (r.get_count(sizeof(std::uint64_t)) != stage->state().size())
+      r.fail(fmt::format("stage {} has a different number of arrays", stage->name()));
+    auto &arrays = stage_states.emplace_back(stage->state().size());
+    for (std::vector<float> &array : arrays) {
+      r.get(array);
+      if (!array.empty() && array.size() != particles.size())
+        r.fail(fmt::format("an array of stage {} differs in length", stage->name()));
+    }
+  }
   boundary::StaticBoundary::State walls;
+  r.begin(kWalls);
   r.get(walls.x), r.get(walls.volume), r.get(walls.count);
   walls.sampled.resize(r.get_count(sizeof(std::uint64_t)));  // each list starts with its count
   for (auto &tiles : walls.sampled) r.get(tiles);
   std::vector<double> rigid_inputs;
+  r.begin(kRigidInputs);
   r.get(rigid_inputs);
   RunPosition position;
+  r.begin(kRunPosition);
   position.frames = r.get<int>();
   r.get(position.impulse);
   position.interval = r.get<double>();
@@ -178,7 +227,7 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   // each exchange's time step no longer than the fluid's longest (float), its forces and
   // torques (N, N m) within far more than a fluid exerts.
   const std::size_t stride = 1 + 6 * world.config.links.size();
-  const double max_dt = world.config.solver.max_time_step * (1.0 + 1e-6);
+  const double max_dt = world.config.parameters.number(sph::kMaxTimeStep) * (1.0 + 1e-6);
   constexpr double kMaxWrench = 1e12;
   for (std::size_t k = 0; k < rigid_inputs.size(); ++k) {
     const double x = rigid_inputs[k];
@@ -193,6 +242,8 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
     r.fail(e.what());
   }
   world.fluid.restore(std::move(particles), clock);
+  const std::vector<sph::Stage *> stages = world.fluid.stages();
+  for (std::size_t k = 0; k < stages.size(); ++k) stages[k]->state() = std::move(stage_states[k]);
   if (world.rigid)
     position.rigid_inputs.replay({world.rigid.get(), &world.controllers}, world.exchange);
   return position;

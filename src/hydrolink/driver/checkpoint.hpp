@@ -1,12 +1,16 @@
-// Checkpoints: the complete state of a run (fluid particles and clock, the walls' sampled plane
+// Checkpoints: the complete state of a run (fluid particles and clock, the state each stage of
+// the step carries (a solver's warm starts), the walls' sampled plane
 // tiles, the rigid world's inputs since t = 0 to replay it and its controllers with, the frame
 // counter and the bodies.csv averages in progress) in one binary file, so that a resumed run
 // writes the same bytes as the run it continues. The file carries a hash of the world file it
 // belongs to and a checksum of its contents; a checkpoint of another world, or a damaged one, is
 // refused.
 //
-// Layout: "HYDROLINK-CHECKPOINT" + u32 version, u64 hash of the world file, then the sections
-// (each vector as u64 count + raw elements, native byte order), then u64 FNV-1a of all that.
+// Layout: "HYDROLINK-CHECKPOINT" + u32 format version, u64 hash of the world file, then the
+// sections, each a 4-character tag and its own u32 version followed by its data (each vector
+// as u64 count + raw elements, native byte order), then u64 FNV-1a of all that. A section
+// whose content changes (a particle array added) bumps its own version, so an old file is
+// refused by name instead of misread.
 #pragma once
 
 #include "hydrolink/coupling/rigid_log.hpp"
@@ -31,7 +35,7 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
 
 // Restores `world` (built from the same world file, not yet stepped; its rigid world is
 // replayed up to the checkpoint) and returns the run position. Throws
-// scene::InputError naming the file when it is not a checkpoint of this world or is damaged.
+// InputError naming the file when it is not a checkpoint of this world or is damaged.
 RunPosition load_checkpoint(const std::filesystem::path &file, World &world);
 
 }  // namespace hydrolink::driver

@@ -19,7 +19,7 @@ std::filesystem::path prepared(const std::filesystem::path &out) {
 
 // Triangles a few per particle diameter: enough to see the shapes, small next to the fluid.
 scene::TriangleMesh surface_of(const scene::Shape &shape, const scene::WorldConfig &config) {
-  const double edge = 4.0 * config.solver.particle_radius;
+  const double edge = 4.0 * config.particle_radius();
   if (const auto *plane = std::get_if<scene::Plane>(&shape)) {
     // Planes are infinite: drawn as a square reaching well past the fluid.
     double reach = 0.0;

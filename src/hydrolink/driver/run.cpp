@@ -31,9 +31,19 @@ struct Divergence {
   std::string message, check;
 };
 
-const char *solver_name(sph::PressureSolverKind kind) {
-  return kind == sph::PressureSolverKind::dfsph ? "dfsph" : "wcsph";
+}  // namespace
+
+std::vector<sph::Profile::Entry> stage_times(const World &world, const RunTotals &totals) {
+  std::vector<sph::Profile::Entry> out{{"place boundaries", world.exchange.boundary_seconds}};
+  const auto &fluid = world.fluid.profile().entries();
+  out.insert(out.end(), fluid.begin(), fluid.end());
+  out.emplace_back("rigid steps", world.exchange.rigid_seconds);
+  out.emplace_back("divergence checks", totals.check_time);
+  out.emplace_back("output", totals.output_time);
+  return out;
 }
+
+namespace {
 
 void write_summary(const std::filesystem::path &path, const World &world, const RunTotals &t,
                    const std::optional<Divergence> &divergence) {
@@ -41,7 +51,7 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   const std::size_t n = world.fluid.particles().size();
   nlohmann::ordered_json j;
   j["world"] = world.config.file;
-  j["solver"] = solver_name(world.fluid.model().solver);
+  j["solver"] = world.fluid.solver().name();
   j["threads"] = omp_get_max_threads();
   j["fluid_particles"] = n;
   j["boundary_particles"] = world.boundary.size();
@@ -53,7 +63,7 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["wall_time_s"] = t.wall_time;
   j["output_time_s"] = t.output_time;
   // Part of wall_time_s: moving boundaries, link wrenches and rigid sub-steps.
-  j["coupling_time_s"] = world.exchange.coupling_seconds;
+  j["coupling_time_s"] = world.exchange.coupling_seconds();
   j["moving_links"] = world.config.links.size();
   j["real_time_factor"] = t.wall_time > 0.0 ? t.sim_time / t.wall_time : 0.0;
   j["particle_steps_per_second"] =
@@ -69,6 +79,9 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   for (std::size_t b = 0; b < sph::kTimeStepBounds; ++b)
     limits[sph::kTimeStepBoundNames[b]] = t.limited_by[b];
   j["time_step_limited_by"] = limits;
+  nlohmann::ordered_json stages;
+  for (const auto &[name, seconds] : stage_times(world, t)) stages[name] = seconds;
+  j["stages"] = stages;
   j["interrupted"] = t.interrupted;
   j["diverged"] = divergence.has_value();
   if (divergence) {
@@ -138,7 +151,6 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   std::optional<Divergence> divergence;
   std::exception_ptr failure;
   DivergenceWatch watch(world);
-  const int max_iterations = world.fluid.model().max_iterations;
   try {
     while (world.fluid.time() < options.end_time - eps) {
       if (options.interrupt && options.interrupt->load()) {
@@ -148,14 +160,16 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       const double next_frame = std::min(totals.frames / rate, options.end_time);
       const auto start = Clock::now();
       const sph::StepStats &s = world.step(next_frame - world.fluid.time());
+      const auto check_start = Clock::now();
       watch.check(world, s);
+      totals.check_time += seconds_since(check_start);
       totals.wall_time += seconds_since(start);
       if (frames) frames->add_exchange(world, s.dt);
       if (world.rigid) rigid_inputs.record(s.dt, world.exchange.wrenches);
       ++totals.steps;
       ++totals.limited_by[static_cast<std::size_t>(s.limited_by)];
-      totals.density_unconverged += s.density_iterations >= max_iterations;
-      totals.divergence_unconverged += s.divergence_iterations >= max_iterations;
+      totals.density_unconverged += !s.density_converged;
+      totals.divergence_unconverged += !s.divergence_converged;
       totals.sim_time = world.fluid.time();
       totals.density_error_sum += s.density_error;
       totals.density_error_max = std::max(totals.density_error_max, s.density_error);
@@ -179,9 +193,8 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   if (totals.density_unconverged + totals.divergence_unconverged > 0)
     fmt::print(stderr,
                "warning: {} density and {} divergence solves of {} steps stopped at "
-               "max_iterations = {} above their tolerance (see summary.json)\n",
-               totals.density_unconverged, totals.divergence_unconverged, totals.steps,
-               max_iterations);
+               "max_iterations above their tolerance (see summary.json)\n",
+               totals.density_unconverged, totals.divergence_unconverged, totals.steps);
   if (options.write_frames) write_summary(options.out / "summary.json", world, totals, divergence);
   if (failure) std::rethrow_exception(failure);
   return totals;

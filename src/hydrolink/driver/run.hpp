@@ -32,6 +32,7 @@ struct RunTotals {
   double sim_time = 0.0;
   double wall_time = 0.0;                                   // s spent stepping (output excluded)
   double output_time = 0.0;                                 // s spent writing frames
+  double check_time = 0.0;  // s of wall_time spent in the divergence checks
   double density_error_sum = 0.0, density_error_max = 0.0;  // fractions, per-step averages
   long long density_iterations = 0, divergence_iterations = 0;
   // Steps whose density (divergence) solve stopped at max_iterations above its tolerance.
@@ -43,6 +44,11 @@ struct RunTotals {
 
 // Called after every step; tests use it to record measurements along the way.
 using StepObserver = std::function<void(const World &, const sph::StepStats &)>;
+
+// Seconds per stage of the run so far, in step order: the coupling's, the fluid's (see
+// sph::Simulation::profile), the divergence checks and the output. All but the output add up
+// to wall_time.
+std::vector<sph::Profile::Entry> stage_times(const World &world, const RunTotals &totals);
 
 // Throws sph::DivergenceError when the run diverges (the summary is still written).
 RunTotals run(World &world, const RunOptions &options, const StepObserver &observer = {});

@@ -1,6 +1,6 @@
 #include "hydrolink/scene/load_world.hpp"
 
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 
@@ -431,15 +431,26 @@ class SceneReader {
   WorldConfig &config_;
 };
 
-template <typename E>
-void read_enum(const PluginElement &parent, std::string_view name, E &out,
-               std::initializer_list<std::pair<std::string_view, E>> names) {
-  if (const auto e = parent.child(name)) out = e->to_enum(names);
-}
-
 void read_number(const PluginElement &parent, std::string_view name, double &out,
                  const Range &range) {
   if (const auto e = parent.child(name)) out = e->to_double(range);
+}
+
+std::vector<std::string_view> names_of(const std::vector<Parameter> &table) {
+  std::vector<std::string_view> names;
+  for (const Parameter &p : table) names.push_back(p.name);
+  return names;
+}
+
+// The children of `parent` that `table` declares, into `values`.
+void read_parameters(const PluginElement &parent, const std::vector<Parameter> &table,
+                     ParameterValues &values) {
+  for (const Parameter &p : table) {
+    if (const auto e = parent.child(p.name))
+      e->read_into(p, values);
+    else if (p.required())
+      parent.fail_missing(p.name);
+  }
 }
 
 Block read_block(const PluginElement &b) {
@@ -461,7 +472,11 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
   std::map<std::string, std::string> seen;  // name -> where
   for (const auto &f : plugin.children("fluid")) {
     f.expect_attributes({"name"});
-    f.expect_children({"density", "viscosity"}, {"block"});
+    const std::vector<Parameter> material(std::begin(sph::kMaterialParameters),
+                                          std::end(sph::kMaterialParameters));
+    const std::vector<std::string_view> single = names_of(material);
+    const std::string_view repeatable[] = {"block"};
+    f.expect_children(single, repeatable);
     FluidPhase phase;
     const auto name = f.attribute("name");
     if (!name || name->empty()) {
@@ -471,8 +486,7 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
       f.fail("duplicate fluid name '" + *name + "' (first defined at " + it->second + ")");
     }
     phase.name = *name;
-    read_number(f, "density", phase.density, kPositive);
-    read_number(f, "viscosity", phase.viscosity, kNonNegative);
+    read_parameters(f, material, phase.material);
     for (const auto &b : f.children("block")) phase.blocks.push_back(read_block(b));
     if (phase.blocks.empty()) f.fail("fluid '" + phase.name + "' needs at least one <block>");
     config.fluids.push_back(std::move(phase));
@@ -496,39 +510,39 @@ void read_formats(const PluginElement &format, OutputConfig &out) {
   if (!out.vtk && !out.bgeo) format.fail("names no format (valid: vtk, bgeo)");
 }
 
+// A parameter another solver reads, given for one that does not, is worth a warning: the user
+// may expect it to act.
+void warn_unused(const PluginElement &plugin, WorldConfig &config) {
+  const std::string solver = config.parameters.choice(sph::kSolver);
+  const std::vector<Parameter> used = sph::parameters_used(solver);
+  for (const Parameter &p : sph::plugin_parameters()) {
+    const bool is_used =
+        std::any_of(used.begin(), used.end(), [&](const Parameter &u) { return u.name == p.name; });
+    if (const auto e = plugin.child(p.name); e && !is_used)
+      config.warnings.push_back(e->where() + ": <" + std::string(p.name) +
+                                ">: not a parameter of solver " + solver + "; ignored");
+  }
+}
+
 void read_plugin(const PluginElement &plugin, WorldConfig &config) {
-  plugin.expect_children(
-      {"particle_radius", "solver", "kernel", "cfl", "max_time_step", "min_time_step",
-       "max_density_error", "max_divergence_error", "max_iterations", "xsph", "speed_of_sound",
-       "end_time", "output", "transport"},
-      {"fluid"});
-  SolverConfig &s = config.solver;
-  const auto radius = plugin.child("particle_radius");
-  if (!radius) plugin.fail_missing("particle_radius");
-  s.particle_radius = radius->to_double(kPositive);
-  read_enum(plugin, "solver", s.solver,
-            {{"dfsph", SolverKind::dfsph}, {"wcsph", SolverKind::wcsph}});
-  read_enum(plugin, "kernel", s.kernel,
-            {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}});
-  read_number(plugin, "cfl", s.cfl, Range{0, 1, true, false});
-  read_number(plugin, "max_time_step", s.max_time_step, kPositive);
-  read_number(plugin, "min_time_step", s.min_time_step, kPositive);
-  if (s.min_time_step > s.max_time_step) {
+  const std::vector<Parameter> parameters = sph::plugin_parameters();
+  std::vector<std::string_view> single = names_of(parameters);
+  single.insert(single.end(), {"end_time", "output", "transport"});
+  const std::string_view repeatable[] = {"fluid"};
+  plugin.expect_children(single, repeatable);
+  config.plugin_location = plugin.where();
+  read_parameters(plugin, parameters, config.parameters);
+  const double min_dt = config.parameters.number(sph::kMinTimeStep);
+  const double max_dt = config.parameters.number(sph::kMaxTimeStep);
+  if (min_dt > max_dt) {
     const auto at = plugin.child("min_time_step") ? plugin.child("min_time_step")
                                                   : plugin.child("max_time_step");
     std::ostringstream message;
-    message << "min_time_step (" << s.min_time_step << " s) must be <= max_time_step ("
-            << s.max_time_step << " s)";
+    message << "min_time_step (" << min_dt << " s) must be <= max_time_step (" << max_dt
+            << " s)";
     at->fail(message.str());
   }
-  read_number(plugin, "max_density_error", s.max_density_error, kPositive);
-  read_number(plugin, "max_divergence_error", s.max_divergence_error, kPositive);
-  if (const auto e = plugin.child("max_iterations")) {
-    s.max_iterations = e->to_int();
-    if (s.max_iterations < 1) e->fail("must be >= 1, got " + e->text());
-  }
-  read_number(plugin, "xsph", s.xsph, Range{0, 1, false, false});
-  read_number(plugin, "speed_of_sound", s.speed_of_sound, kNonNegative);
+  warn_unused(plugin, config);
   read_number(plugin, "end_time", config.end_time, kPositive);
   read_fluids(plugin, config);
   if (const auto output = plugin.child("output")) {

@@ -5,7 +5,7 @@
 // theorem) tells whether it faces outward.
 #include "hydrolink/scene/mesh_file.hpp"
 
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
 #include <tinyxml2.h>

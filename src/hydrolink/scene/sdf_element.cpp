@@ -1,6 +1,6 @@
 #include "hydrolink/scene/sdf_element.hpp"
 
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <sdf/Param.hh>
 
@@ -119,23 +119,6 @@ std::string location_prefix(const sdf::ElementPtr &elem, const std::string &fall
 void fail_at(const sdf::ElementPtr &elem, const std::string &fallback_file,
              std::string_view message) {
   throw InputError(location_prefix(elem, fallback_file) + std::string(message));
-}
-
-bool Range::contains(double x) const {
-  const bool above = lo_open ? x > lo : x >= lo;
-  const bool below = hi_open ? x < hi : x <= hi;
-  return above && below;
-}
-
-std::string Range::text() const {
-  std::ostringstream s;
-  if (hi == kInf) {
-    if (lo == 0) return lo_open ? "must be positive" : "must be >= 0";
-    s << "must be " << (lo_open ? "> " : ">= ") << lo;
-    return s.str();
-  }
-  s << "must be in " << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-  return s.str();
 }
 
 namespace detail {
@@ -265,12 +248,12 @@ std::vector<PluginElement> PluginElement::all_children() const {
   return out;
 }
 
-void PluginElement::expect_children(std::initializer_list<std::string_view> single,
-                                    std::initializer_list<std::string_view> repeatable) const {
+void PluginElement::expect_children(std::span<const std::string_view> single,
+                                    std::span<const std::string_view> repeatable) const {
   std::set<std::string> seen;
   for (const auto &c : all_children()) {
     const std::string &n = c.name();
-    const auto in = [&](std::initializer_list<std::string_view> names) {
+    const auto in = [&](std::span<const std::string_view> names) {
       return std::find(names.begin(), names.end(), n) != names.end();
     };
     if (in(repeatable)) continue;
@@ -371,9 +354,28 @@ Vec3 PluginElement::to_vec3() const {
   return v;
 }
 
-void PluginElement::fail_enum(const std::string &got,
-                              const std::vector<std::string_view> &names) const {
-  fail("unknown value '" + got + "' (expected " + or_list(names) + ")");
+void PluginElement::read_into(const Parameter &parameter, ParameterValues &values) const {
+  switch (parameter.kind) {
+    case Parameter::Kind::number:
+      values.set(parameter.name, to_double(parameter.range));
+      return;
+    case Parameter::Kind::integer: {
+      const int value = to_int();
+      if (!parameter.range.contains(value)) fail(parameter.range.text() + ", got " + text());
+      values.set(parameter.name, static_cast<double>(value));
+      return;
+    }
+    case Parameter::Kind::choice:
+      values.set(parameter.name, to_choice(parameter.choices()));
+      return;
+  }
+}
+
+std::string PluginElement::to_choice(const std::vector<std::string_view> &names) const {
+  const std::string got = text();
+  if (std::find(names.begin(), names.end(), got) == names.end())
+    fail("unknown value '" + got + "' (expected " + or_list(names) + ")");
+  return got;
 }
 
 }  // namespace hydrolink::scene

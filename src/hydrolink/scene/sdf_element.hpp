@@ -2,6 +2,7 @@
 // errors that point at the file, line and element.
 #pragma once
 
+#include "hydrolink/parameter.hpp"
 #include "hydrolink/scene/world_config.hpp"
 
 #include <sdf/Element.hh>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -31,17 +33,6 @@ std::string where(const sdf::ElementPtr &elem, const std::string &fallback_file)
 
 // Same location as fail_at(), as "FILE:LINE: <element>: " text for warnings.
 std::string location_prefix(const sdf::ElementPtr &elem, const std::string &fallback_file);
-
-// Closed or open interval a scalar must lie in; infinite bounds are allowed.
-struct Range {
-  double lo, hi;
-  bool lo_open, hi_open;
-  bool contains(double x) const;
-  std::string text() const;  // "must be positive", "must be in (0, 1]", ...
-};
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-inline constexpr Range kPositive{0, kInf, true, false};
-inline constexpr Range kNonNegative{0, kInf, false, false};
 
 namespace detail {
 // Element names and start lines of an XML text. sdformat copies custom (plugin) elements without
@@ -72,8 +63,13 @@ class PluginElement {
 
   // Rejects children not listed (suggesting the closest allowed name) and repeats of `single`
   // ones; typos would otherwise be silently ignored.
+  void expect_children(std::span<const std::string_view> single,
+                       std::span<const std::string_view> repeatable = {}) const;
   void expect_children(std::initializer_list<std::string_view> single,
-                       std::initializer_list<std::string_view> repeatable = {}) const;
+                       std::initializer_list<std::string_view> repeatable = {}) const {
+    expect_children(std::span(single.begin(), single.size()),
+                    std::span(repeatable.begin(), repeatable.size()));
+  }
   // Rejects attributes not listed.
   void expect_attributes(std::initializer_list<std::string_view> allowed) const;
 
@@ -87,8 +83,9 @@ class PluginElement {
   int to_int() const;
   Vec3 to_vec3() const;  // "x y z", finite
   // One of `names`; the error lists them.
-  template <typename E>
-  E to_enum(std::initializer_list<std::pair<std::string_view, E>> names) const;
+  std::string to_choice(const std::vector<std::string_view> &names) const;
+  // This element as the value of a declared parameter, checked against its kind and range.
+  void read_into(const Parameter &parameter, ParameterValues &values) const;
 
  private:
   PluginElement(sdf::ElementPtr elem, std::string file, std::optional<int> line,
@@ -99,8 +96,6 @@ class PluginElement {
         tree_(std::move(tree)),
         node_(node) {}
   std::vector<PluginElement> all_children() const;
-  [[noreturn]] void fail_enum(const std::string &got,
-                              const std::vector<std::string_view> &names) const;
 
   sdf::ElementPtr elem_;
   std::string file_;
@@ -108,16 +103,5 @@ class PluginElement {
   std::shared_ptr<const detail::XmlNode> tree_;  // keeps node_ alive
   const detail::XmlNode *node_;                  // null when the scan did not find this element
 };
-
-template <typename E>
-E PluginElement::to_enum(std::initializer_list<std::pair<std::string_view, E>> names) const {
-  const std::string got = text();
-  std::vector<std::string_view> listed;
-  for (const auto &[name, value] : names) {
-    if (got == name) return value;
-    listed.push_back(name);
-  }
-  fail_enum(got, listed);
-}
 
 }  // namespace hydrolink::scene

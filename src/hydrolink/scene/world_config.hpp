@@ -1,7 +1,11 @@
 // Plain, read-only description of a world as read from its SDF file: the fluid plugin's
-// parameters and every static collision shape. Built once by load_world(), never changed
+// parameters, the fluids, every static collision shape and the moving models. Built once by load_world(), never changed
 // during a run.
 #pragma once
+
+#include "hydrolink/parameter.hpp"
+#include "hydrolink/sph/material.hpp"
+#include "hydrolink/sph/model.hpp"
 
 #include <Eigen/Geometry>
 
@@ -91,9 +95,6 @@ struct ModelPlugin {
   std::shared_ptr<const PluginElement> element;
 };
 
-enum class SolverKind { dfsph, wcsph };
-enum class KernelKind { cubic, wendland };
-
 struct Block {
   Vec3 min, max;
   std::string location{};  // "FILE:LINE" of the <block>, for error messages
@@ -101,24 +102,11 @@ struct Block {
 
 struct FluidPhase {
   std::string name;
-  double density = 1000.0;  // kg/m^3
-  double viscosity = 1e-6;  // kinematic, m^2/s
+  ParameterValues material;  // for sph/material.hpp's table
   std::vector<Block> blocks;
-};
 
-struct SolverConfig {
-  double particle_radius = 0.0;  // m, required
-  SolverKind solver = SolverKind::dfsph;
-  KernelKind kernel = KernelKind::cubic;
-  double cfl = 0.4;
-  double max_time_step = 0.005;       // s
-  double min_time_step = 1e-5;        // s
-  double max_density_error = 0.01;    // percent, average over particles
-  double max_divergence_error = 0.1;  // percent per second-step, DFSPH
-  int max_iterations = 100;
-  double xsph = 0.05;           // XSPH velocity smoothing coefficient, dimensionless
-  double speed_of_sound = 0.0;  // m/s, WCSPH; 0: 10x the free-fall speed of the fluid
-  double tait_exponent = 7.0;   // WCSPH
+  double density() const { return material.number(sph::kRestDensity); }      // kg/m^3
+  double viscosity() const { return material.number(sph::kKinematicViscosity); }  // m^2/s
 };
 
 struct OutputConfig {
@@ -135,7 +123,10 @@ struct WorldConfig {
   std::string name;  // world name
   Vec3 gravity{0, 0, -9.8};
   double end_time = 1.0;  // s; default for `run` without --until
-  SolverConfig solver;
+  // The plugin's values for the parameter tables of the step, its solver and its forces
+  // (sph/model.hpp, sph/solvers/, sph/forces/); those not given take their defaults there.
+  ParameterValues parameters;
+  std::string plugin_location{};  // "FILE:LINE" of the plugin element, for error messages
   std::vector<FluidPhase> fluids;
   OutputConfig output;
   TransportConfig transport;
@@ -145,6 +136,8 @@ struct WorldConfig {
   std::vector<ModelPlugin> controllers;
   double rigid_step = 0.001;  // s, <physics><max_step_size>
   std::vector<std::string> warnings;
+
+  double particle_radius() const { return parameters.number(sph::kParticleRadius); }
 };
 
 }  // namespace hydrolink::scene

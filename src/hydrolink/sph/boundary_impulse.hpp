@@ -1,11 +1,14 @@
-// Stage after the pressure solves: the impulse the fluid exerted on each boundary owner (static
-// walls, each moving body) during the step. It is rebuilt pair by pair from what the velocity
-// passes applied (pressure: sum of dt beta_i over every application, see apply_stiffness;
-// viscosity: the velocities it saw), so that it is exactly minus the momentum the fluid got from
-// each owner's boundary particles: Newton's third law up to round-off.
+// The impulse the fluid exerted on each boundary owner (static walls, each moving body) during
+// a step. Every stage that acts between fluid and boundary particles adds its own share (see
+// Stage::add_boundary_reaction), rebuilt pair by pair from what it applied, so that the total is
+// exactly minus the momentum the fluid got from each owner's boundary particles: Newton's third
+// law up to round-off.
 #pragma once
 
+#include "hydrolink/sph/parallel.hpp"
 #include "hydrolink/sph/step_context.hpp"
+
+#include <Eigen/Geometry>
 
 #include <vector>
 
@@ -16,7 +19,32 @@ struct BoundaryImpulse {
   Vec3d angular = Vec3d::Zero();  // N m s, on the owner, about the world origin
 };
 
-// One entry per owner slot (see BoundaryView::owner); deterministic for any thread count.
-void sum_boundary_impulses(const StepContext &ctx, std::vector<BoundaryImpulse> &out);
+// Adds to out[owner] minus on_fluid(i, pair), the impulse (N s) fluid particle i received from
+// the pair's boundary particle, over every fluid-boundary pair; out has one entry per owner
+// slot (see BoundaryView::owner). Deterministic for any thread count.
+template <class OnFluid>
+void add_pair_reactions(const StepContext &ctx, std::vector<BoundaryImpulse> &out,
+                        OnFluid &&on_fluid) {
+  const std::size_t n = ctx.particles.size(), owners = out.size();
+  const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
+  std::vector<BoundaryImpulse> partial(blocks * owners);
+#pragma omp parallel for schedule(static)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    BoundaryImpulse *sums = partial.data() + block * owners;
+    const std::size_t end = std::min(n, (block + 1) * kReductionBlock);
+    for (std::size_t i = block * kReductionBlock; i < end; ++i)
+      for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
+        const Vec3d on_owner = -on_fluid(i, q).template cast<double>();
+        BoundaryImpulse &s = sums[ctx.boundary.owner[q.b]];
+        s.linear += on_owner;
+        s.angular += ctx.boundary.x[q.b].template cast<double>().cross(on_owner);
+      }
+  }
+  for (std::size_t block = 0; block < blocks; ++block)
+    for (std::size_t k = 0; k < owners; ++k) {
+      out[k].linear += partial[block * owners + k].linear;
+      out[k].angular += partial[block * owners + k].angular;
+    }
+}
 
 }  // namespace hydrolink::sph

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hydrolink::sph {
@@ -52,6 +54,15 @@ std::size_t deterministic_argmax(std::size_t n, F &&f) {
     if (larger(vb, vk)) k = best[b], vk = vb;
   }
   return k;
+}
+
+// a[i] = old a[order[i]], in parallel; tmp is scratch (kept to spare allocations).
+template <class T>
+void reorder(std::vector<T> &a, std::span<const std::uint32_t> order, std::vector<T> &tmp) {
+  tmp.resize(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = a[order[i]];
+  a.swap(tmp);
 }
 
 }  // namespace hydrolink::sph

@@ -1,19 +1,10 @@
 #include "hydrolink/sph/particles.hpp"
 
+#include "hydrolink/sph/parallel.hpp"
+
 #include <tuple>
 
 namespace hydrolink::sph {
-namespace {
-
-template <class T>
-void permute_array(std::vector<T> &a, std::span<const std::uint32_t> order, std::vector<T> &tmp) {
-  tmp.resize(order.size());
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = a[order[i]];
-  a.swap(tmp);
-}
-
-}  // namespace
 
 void FluidParticles::add(const Vec3f &position, float m, float rho0, float nu,
                          std::uint8_t phase_index) {
@@ -26,8 +17,6 @@ void FluidParticles::add(const Vec3f &position, float m, float rho0, float nu,
   mass.push_back(m);
   rest_density.push_back(rho0);
   viscosity.push_back(nu);
-  warm_density.push_back(0.0f);
-  warm_divergence.push_back(0.0f);
   phase.push_back(phase_index);
 }
 
@@ -37,7 +26,7 @@ void FluidParticles::permute(std::span<const std::uint32_t> order) {
         (
             [&](auto &array) {
               std::remove_reference_t<decltype(array)> tmp;
-              permute_array(array, order, tmp);
+              reorder(array, order, tmp);
             }(arrays),
             ...);
       },

@@ -1,5 +1,5 @@
-// Structure-of-arrays state of the fluid particles. Everything that persists from one step to
-// the next lives here, so that reordering the particles for cache locality is one call.
+// Structure-of-arrays state of the fluid particles, shared by every stage. What one stage alone
+// carries from step to step (a solver's warm start) is that stage's own (see Stage).
 #pragma once
 
 #include "hydrolink/sph/types.hpp"
@@ -20,9 +20,6 @@ struct FluidParticles {
   std::vector<float> mass;      // kg
   std::vector<float> rest_density;
   std::vector<float> viscosity;  // kinematic, m^2/s
-  // Pressure over density squared (p / rho^2) of the last step's DFSPH solves: warm start.
-  std::vector<float> warm_density;
-  std::vector<float> warm_divergence;
   std::vector<std::int32_t> id;  // stable across reorders; output order key
   std::vector<std::uint8_t> phase;
 
@@ -31,7 +28,7 @@ struct FluidParticles {
   template <class Self>
   static auto arrays_of(Self &p) {
     return std::tie(p.x, p.v, p.a, p.density, p.pressure, p.mass, p.rest_density, p.viscosity,
-                    p.warm_density, p.warm_divergence, p.id, p.phase);
+                    p.id, p.phase);
   }
 
   auto arrays() { return arrays_of(*this); }

@@ -1,39 +1,41 @@
 #include "hydrolink/sph/simulation.hpp"
 
 #include "hydrolink/sph/density.hpp"
-#include "hydrolink/sph/forces/viscosity.hpp"
-#include "hydrolink/sph/forces/xsph.hpp"
+#include "hydrolink/sph/solvers/registry.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
 namespace hydrolink::sph {
-namespace {
-
-void add_gravity(StepContext &ctx) {
-  FluidParticles &p = ctx.particles;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.size(); ++i) p.a[i] = ctx.model.gravity;
-}
-
-void predict_velocity(StepContext &ctx) {
-  FluidParticles &p = ctx.particles;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.size(); ++i) p.v[i] += ctx.dt * p.a[i];
-}
-
-void advect(StepContext &ctx) {
-  FluidParticles &p = ctx.particles;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.size(); ++i) p.x[i] += ctx.dt * p.v[i];
-}
-
-}  // namespace
 
 Simulation::Simulation(FluidModel model, FluidParticles particles)
     : model_(std::move(model)),
       particles_(std::move(particles)),
-      solver_(make_pressure_solver(model_.solver)),
+      solver_(pressure_solver(model_.solver).make(model_, particles_)),
+      forces_(make_forces(model_, particles_)),
       grid_(model_.support()),
-      dt_(model_.max_time_step) {}
+      dt_(model_.max_time_step) {
+  slot_.neighbours = profile_.add("neighbours");
+  slot_.density = profile_.add("density");
+  slot_.divergence_solve = profile_.add("divergence solve");
+  slot_.gravity = profile_.add("gravity");
+  for (const auto &f : forces_) slot_.forces.push_back(profile_.add(std::string(f->name())));
+  slot_.time_step = profile_.add("time step");
+  slot_.predict = profile_.add("predict velocity");
+  slot_.density_solve = profile_.add("density solve");
+  slot_.boundary_reactions = profile_.add("boundary reactions");
+  slot_.advect = profile_.add("advect");
+}
+
+std::vector<const Stage *> Simulation::stages() const {
+  std::vector<const Stage *> out{solver_.get()};
+  for (const auto &f : forces_) out.push_back(f.get());
+  return out;
+}
+
+std::vector<Stage *> Simulation::stages() {
+  std::vector<Stage *> out{solver_.get()};
+  for (const auto &f : forces_) out.push_back(f.get());
+  return out;
+}
 
 void Simulation::restore(FluidParticles particles, const Clock &clock) {
   particles_ = std::move(particles);
@@ -45,7 +47,9 @@ void Simulation::restore(FluidParticles particles, const Clock &clock) {
 void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {
   // Re-sorting every step keeps each cell a contiguous range; the order barely changes from
   // one step to the next, so the radix sort and the permutation are cheap.
-  particles_.permute(grid_.sort_order(particles_.x));
+  const std::vector<std::uint32_t> order = grid_.sort_order(particles_.x);
+  particles_.permute(order);
+  for (Stage *s : stages()) s->permute(order);
   grid_.index(particles_.x);
   std::visit(
       [&](const auto &kernel) {
@@ -54,21 +58,46 @@ void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {
       model_.kernel);
 }
 
+void Simulation::add_gravity() {
+  FluidParticles &p = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p.size(); ++i) p.a[i] = model_.gravity;
+}
+
+void Simulation::predict_velocity(const StepContext &ctx) {
+  FluidParticles &p = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p.size(); ++i) p.v[i] += ctx.dt * p.a[i];
+}
+
+void Simulation::sum_boundary_impulses(const StepContext &ctx) {
+  impulses_.assign(ctx.boundary.owner_count, {});
+  for (const Stage *s : stages()) s->add_boundary_reaction(ctx, impulses_);
+}
+
+void Simulation::advect(const StepContext &ctx) {
+  FluidParticles &p = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p.size(); ++i) p.x[i] += ctx.dt * p.v[i];
+}
+
 const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
   stats_ = {};
-  StepContext ctx{model_, particles_, neighbors_, boundary, work_, stats_, dt_};
-  sort_and_find_neighbors(boundary);
-  work_.pressure_impulse.assign(particles_.size(), 0.0f);
-  compute_density(ctx);
-  solver_->correct_divergence(ctx);
-  add_gravity(ctx);
-  add_viscosity(ctx);
-  apply_xsph(ctx);
-  ctx.dt = choose_time_step(ctx, solver_->max_time_step(model_), static_cast<float>(max_dt), time_);
-  predict_velocity(ctx);
-  solver_->correct_density(ctx);
-  sum_boundary_impulses(ctx, impulses_);
-  advect(ctx);
+  StepContext ctx{model_, particles_, neighbors_, boundary, work_, stats_, dt_, 0.0f};
+  Profile &t = profile_;
+  t.time(slot_.neighbours, [&] { sort_and_find_neighbors(boundary); });
+  t.time(slot_.density, [&] { compute_density(ctx); });
+  t.time(slot_.divergence_solve, [&] { solver_->solve_divergence(ctx); });
+  t.time(slot_.gravity, [&] { add_gravity(); });
+  for (std::size_t k = 0; k < forces_.size(); ++k)
+    t.time(slot_.forces[k], [&] { forces_[k]->apply(ctx); });
+  t.time(slot_.time_step, [&] {
+    ctx.dt = choose_time_step(ctx, solver_->max_time_step(), static_cast<float>(max_dt), time_);
+  });
+  t.time(slot_.predict, [&] { predict_velocity(ctx); });
+  t.time(slot_.density_solve, [&] { solver_->solve_density(ctx); });
+  t.time(slot_.boundary_reactions, [&] { sum_boundary_impulses(ctx); });
+  t.time(slot_.advect, [&] { advect(ctx); });
 
   dt_ = ctx.dt;
   stats_.dt = ctx.dt;

@@ -1,13 +1,16 @@
-// One fluid simulation: immutable model, mutable particle state, and a step that reads as the
-// list of its stages. No global state: any number of simulations can live in one process.
+// One fluid simulation: immutable model, mutable particle state, the stages that own their data
+// (the pressure solver and the forces the world turns on), and a step that reads as the list of
+// its stages, each timed. No global state: any number of simulations can live in one process.
 #pragma once
 
 #include "hydrolink/sph/boundary_impulse.hpp"
 #include "hydrolink/sph/boundary_view.hpp"
 #include "hydrolink/sph/cell_grid.hpp"
+#include "hydrolink/sph/forces/force.hpp"
 #include "hydrolink/sph/model.hpp"
 #include "hydrolink/sph/neighbors.hpp"
 #include "hydrolink/sph/particles.hpp"
+#include "hydrolink/sph/profile.hpp"
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 #include "hydrolink/sph/step_context.hpp"
 
@@ -17,15 +20,21 @@ namespace hydrolink::sph {
 
 class Simulation {
  public:
+  // Throws InputError when the solver cannot run the model (e.g. WCSPH without a speed of
+  // sound).
   Simulation(FluidModel model, FluidParticles particles);
 
-  // Where the run stands: with the particles, all a step depends on (checkpoints).
+  // Where the run stands: with the particles and the stages' state, all a step depends on
+  // (checkpoints).
   struct Clock {
     double time = 0.0;
     float dt = 0.0f;  // the last step's, the next step's first guess
     std::size_t steps = 0;
   };
   Clock clock() const { return {time_, dt_, steps_}; }
+  // The stages that carry state, solver first: what checkpoints save.
+  std::vector<const Stage *> stages() const;
+  std::vector<Stage *> stages();
   void restore(FluidParticles particles, const Clock &clock);
 
   // Advances by one step no longer than max_dt. Throws DivergenceError.
@@ -34,22 +43,38 @@ class Simulation {
   const FluidModel &model() const { return model_; }
   const FluidParticles &particles() const { return particles_; }
   const Neighbors &neighbors() const { return neighbors_; }
+  const PressureSolver &solver() const { return *solver_; }
+  const std::vector<std::unique_ptr<Force>> &forces() const { return forces_; }
   // What the fluid exerted on each boundary owner in the last step (see BoundaryView::owner).
   const std::vector<BoundaryImpulse> &boundary_impulses() const { return impulses_; }
+  // Seconds spent in each stage so far.
+  const Profile &profile() const { return profile_; }
   double time() const { return time_; }
   std::size_t steps() const { return steps_; }
 
  private:
   void sort_and_find_neighbors(const BoundaryView &boundary);
+  void add_gravity();
+  void predict_velocity(const StepContext &ctx);
+  void sum_boundary_impulses(const StepContext &ctx);
+  void advect(const StepContext &ctx);
 
   FluidModel model_;
   FluidParticles particles_;
   std::unique_ptr<PressureSolver> solver_;
+  std::vector<std::unique_ptr<Force>> forces_;
   CellGrid grid_;
   Neighbors neighbors_;
   Workspace work_;
   StepStats stats_;
   std::vector<BoundaryImpulse> impulses_;
+  Profile profile_;
+  // Profile slots of the stages, in the order the step runs them.
+  struct Slots {
+    std::size_t neighbours, density, divergence_solve, gravity;
+    std::vector<std::size_t> forces;
+    std::size_t time_step, predict, density_solve, boundary_reactions, advect;
+  } slot_;
   double time_ = 0.0;
   float dt_;
   std::size_t steps_ = 0;

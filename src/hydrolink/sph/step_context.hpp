@@ -1,5 +1,5 @@
-// Everything a stage of the step reads or writes. Stages are free functions over it; the
-// pipeline that calls them in order is Simulation::step().
+// Everything a stage of the step reads or writes; the pipeline that runs the stages in order is
+// Simulation::step().
 #pragma once
 
 #include "hydrolink/sph/boundary_view.hpp"
@@ -11,18 +11,11 @@
 
 namespace hydrolink::sph {
 
-// Per-step scratch arrays, recomputed every step (never carried across a reorder).
+// What the density stage finds for every particle and the stages after it read: recomputed
+// every step (never carried across a reorder). A stage's own scratch is the stage's.
 struct Workspace {
   std::vector<Vec3f> boundary_gradient;  // sum_b V_b grad W_ib
   std::vector<float> boundary_flux;      // sum_b V_b v_b . grad W_ib
-  // What the boundary impulses are rebuilt from after the step: sum of dt * beta_i over every
-  // application of pressure, and the velocity the viscosity stage saw.
-  std::vector<float> pressure_impulse;
-  std::vector<Vec3f> viscosity_velocity;
-  std::vector<float> factor;             // DFSPH alpha_i (here without the rho_i factor)
-  std::vector<float> residual;           // density error or density rate of the iteration
-  std::vector<float> stiffness;          // p / rho^2 of the current iteration
-  std::vector<Vec3f> velocity_change;    // XSPH
   std::vector<std::uint16_t> neighbour_count;
 };
 
@@ -37,6 +30,8 @@ struct StepStats {
   TimeStepBound limited_by = TimeStepBound::max_time_step;
   int density_iterations = 0;
   int divergence_iterations = 0;
+  // False when a solve stopped at its iteration cap above its tolerance.
+  bool density_converged = true, divergence_converged = true;
   double density_error = 0.0;     // fraction, average, after the density solve
   double divergence_error = 0.0;  // fraction, average, after the divergence solve
 };
@@ -48,7 +43,8 @@ struct StepContext {
   BoundaryView boundary;
   Workspace &work;
   StepStats &stats;
-  float dt;  // of the current step once the time step stage has run, else the previous one
+  float previous_dt;  // the last step's: what the stages before the time step stage use
+  float dt;           // this step's, set by the time step stage (0 before it)
 };
 
 }  // namespace hydrolink::sph

@@ -26,7 +26,7 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
   if (bound < dt) dt = bound, by = TimeStepBound::solver;
   if (limit < dt) dt = limit, by = TimeStepBound::output;
   if (p.size() == 0) return dt;
-  auto speed = [&](std::size_t i) { return (p.v[i] + ctx.dt * p.a[i]).norm(); };
+  auto speed = [&](std::size_t i) { return (p.v[i] + ctx.previous_dt * p.a[i]).norm(); };
   const std::size_t fastest = deterministic_argmax(p.size(), speed);
   const float v = speed(fastest);
   if (!std::isfinite(v) || v > m.speed_limit())

@@ -5,7 +5,7 @@
 #include "hydrolink/transport/publisher.hpp"
 
 #include "hydrolink/driver/build.hpp"
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
 #include <ignition/msgs/param_v.pb.h>
@@ -117,7 +117,7 @@ struct Publisher::Impl {
                                                  const std::string &topic) {
     // The world's name comes from the SDF file: an unusable one is the user's to fix.
     if (!ignition::transport::TopicUtils::IsValidTopic(topic))
-      throw scene::InputError(
+      throw InputError(
           fmt::format("{}: <world name=\"{}\">: {} is not a valid transport topic",
                       world.config.file, world.config.name, topic));
     auto publisher = node.Advertise<Message>(topic);

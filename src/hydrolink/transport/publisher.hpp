@@ -20,7 +20,7 @@ namespace hydrolink::transport {
 
 class Publisher {
  public:
-  // Advertises the topics and starts the background thread. Throws scene::InputError when the
+  // Advertises the topics and starts the background thread. Throws InputError when the
   // world's name cannot be part of a topic name.
   explicit Publisher(const driver::World &world);
   // Sends the last snapshot handed over if it is still waiting, then stops the thread.

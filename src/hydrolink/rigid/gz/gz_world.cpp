@@ -1,6 +1,6 @@
 #include "hydrolink/rigid/gz/gz_world.hpp"
 
-#include "hydrolink/scene/input_error.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 
@@ -109,20 +109,20 @@ class GzWorld final : public RigidWorld {
   void load_engine(const std::string &file) {
     const std::string path = std::string(IGNITION_PHYSICS_ENGINE_INSTALL_DIR) + "/" + kPluginFile;
     if (loader_.LoadLib(path).count(kPluginName) == 0)
-      throw scene::InputError(
+      throw InputError(
           fmt::format("{}: cannot load the rigid-body engine {} from {} (package "
                       "libignition-physics5-dartsim-plugin5)",
                       file, kPluginName, path));
     engine_ = gzp::RequestEngine3d<Features>::From(loader_.Instantiate(kPluginName));
     if (!engine_)
-      throw scene::InputError(
+      throw InputError(
           fmt::format("{}: the dartsim plugin lacks a feature hydrolink needs", file));
   }
 
   void load_world(const scene::WorldConfig &config) {
     const sdf::Errors errors = root_.Load(config.file, scene::parser_config(config.file));
     if (!errors.empty() || root_.WorldCount() != 1)
-      throw scene::InputError(config.file + ": the rigid-body engine could not load the world");
+      throw InputError(config.file + ": the rigid-body engine could not load the world");
     {
       // dartsim logs an error for every mesh collision it skips; they are attached below.
       const int verbosity = ignition::common::Console::Verbosity();
@@ -130,12 +130,12 @@ class GzWorld final : public RigidWorld {
       world_ = engine_->ConstructWorld(*root_.WorldByIndex(0));
       ignition::common::Console::SetVerbosity(verbosity);
     }
-    if (!world_) throw scene::InputError(config.file + ": dartsim could not build the world");
+    if (!world_) throw InputError(config.file + ": dartsim could not build the world");
     for (const scene::Link &l : config.links) {
       auto model = world_->GetModel(l.model);
       Link link = model ? model->GetLink(l.name) : nullptr;
       if (!link)
-        throw scene::InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
+        throw InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
                                             l.location, l.name, l.model));
       links_.push_back(link);
       com_.push_back(l.center_of_mass);
@@ -145,7 +145,7 @@ class GzWorld final : public RigidWorld {
       auto model = world_->GetModel(j.model);
       Joint joint = model && j.dofs == 1 ? model->GetJoint(j.name) : nullptr;
       if (j.dofs == 1 && !joint)
-        throw scene::InputError(fmt::format("{}: dartsim did not build joint '{}' of model '{}'",
+        throw InputError(fmt::format("{}: dartsim did not build joint '{}' of model '{}'",
                                             j.location, j.name, j.model));
       joints_.push_back(joint);
     }
@@ -154,7 +154,7 @@ class GzWorld final : public RigidWorld {
       auto model = world_->GetModel(c.model);
       Link link = model ? model->GetLink(c.link) : nullptr;
       if (!link)
-        throw scene::InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
+        throw InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
                                             c.location, c.link, c.model));
       attach_mesh(link, c, link->FrameDataRelativeToWorld().pose.inverse() * c.pose);
     }
@@ -166,7 +166,7 @@ class GzWorld final : public RigidWorld {
     if (!mesh) return;
     meshes_.push_back(with_normals(scene::load_common_mesh(mesh->file)));
     if (!link->AttachMeshShape(c.name, *meshes_.back(), pose, mesh->scale))
-      throw scene::InputError(
+      throw InputError(
           fmt::format("{}: dartsim could not attach mesh {}", c.location, mesh->file));
   }
 

@@ -11,7 +11,7 @@
 
 namespace hydrolink::rigid {
 
-// Throws scene::InputError when the engine cannot load the world.
+// Throws InputError when the engine cannot load the world.
 std::unique_ptr<RigidWorld> make_gz_world(const scene::WorldConfig &config);
 
 }  // namespace hydrolink::rigid

@@ -2,11 +2,16 @@
 
 namespace hydrolink::sph {
 
-void apply_xsph(StepContext &ctx) {
-  const float c = ctx.model.xsph;
-  if (c == 0.0f) return;
+std::unique_ptr<Force> Xsph::make(const FluidModel &model, const FluidParticles &) {
+  const auto c = static_cast<float>(model.parameters.number(kCoefficient));
+  if (c == 0.0f) return nullptr;
+  return std::make_unique<Xsph>(c);
+}
+
+void Xsph::apply(StepContext &ctx) {
+  const float c = coefficient_;
   FluidParticles &p = ctx.particles;
-  std::vector<Vec3f> &dv = ctx.work.velocity_change;
+  std::vector<Vec3f> &dv = velocity_change_;
   const auto n = static_cast<std::int64_t>(p.size());
   dv.resize(n);
 #pragma omp parallel for schedule(static)

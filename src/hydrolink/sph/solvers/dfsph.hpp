@@ -10,24 +10,37 @@
 //   density solve:    beta_i += w (rho*_i - rho0_i) alpha_i / dt^2 with the predicted density
 //             rho*_i = rho_i + dt Drho_i/Dt, until the mean compression is below
 //             max_density_error
-// with relaxation w = 0.5 and beta_i kept >= 0 (see dfsph.cpp). Both solves start from the
-// previous step's stiffness (the papers' warm start). As in the authors' SPlisHSPlasH, a
+// with the relaxed, projected Jacobi iterations of jacobi.hpp. Both solves start from the
+// previous step's whole stiffness (the papers' warm start). As in the authors' SPlisHSPlasH, a
 // particle with fewer than 20 neighbours (free surface) takes no part in the divergence solve:
 // its kernel sum is incomplete, and it would otherwise be pulled into the fluid. The physical
 // pressure is p = (beta_density + beta_divergence) rho^2.
 #pragma once
 
-#include "hydrolink/sph/solvers/pressure_solver.hpp"
+#include "hydrolink/sph/solvers/jacobi.hpp"
 
 namespace hydrolink::sph {
 
-class Dfsph final : public PressureSolver {
+class Dfsph final : public JacobiSolver {
  public:
-  void correct_divergence(StepContext &ctx) override;
-  void correct_density(StepContext &ctx) override;
+  static constexpr std::string_view kName = "dfsph";
+  static constexpr std::string_view kDoc =
+      "Divergence-free SPH (Bender & Koschier 2015): a divergence solve and a density solve per "
+      "step.";
+  static constexpr Parameter kMaxDivergenceError{
+      "max_divergence_error", "%", 0.1, kPositive,
+      "Divergence solve tolerance: average compression rate over all particles, per time step."};
+  static constexpr Parameter kTable[] = {kMaxDensityError, kMaxDivergenceError, kMaxIterations};
+
+  Dfsph(const FluidModel &model, const FluidParticles &particles);
+  std::string_view name() const override { return kName; }
 
  private:
+  void correct_divergence(StepContext &ctx) override;
+  void correct_density(StepContext &ctx) override;
   void compute_factor(StepContext &ctx);
+
+  float max_density_error_, max_divergence_error_;  // fractions
 };
 
 }  // namespace hydrolink::sph

@@ -1,24 +1,17 @@
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 
 #include "hydrolink/sph/parallel.hpp"
-#include "hydrolink/sph/solvers/dfsph.hpp"
-#include "hydrolink/sph/solvers/wcsph.hpp"
 
 #include <algorithm>
 
 namespace hydrolink::sph {
 
-std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverKind kind) {
-  switch (kind) {
-    case PressureSolverKind::dfsph:
-      return std::make_unique<Dfsph>();
-    case PressureSolverKind::wcsph:
-      return std::make_unique<Wcsph>();
-  }
-  return nullptr;
+void PressureSolver::solve_divergence(StepContext &ctx) {
+  impulse_.assign(ctx.particles.size(), 0.0f);
+  correct_divergence(ctx);
 }
 
-void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt) {
+void PressureSolver::apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static)
@@ -29,8 +22,18 @@ void apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt)
     for (const FluidPair &q : ctx.neighbors.fluid.of(i))
       s += ((bi + beta[q.j]) * q.mass_grad_factor) * (xi - p.x[q.j]);
     p.v[i] -= dt * s;
-    ctx.work.pressure_impulse[i] += dt * bi;
+    impulse_[i] += dt * bi;
   }
+}
+
+void PressureSolver::add_boundary_reaction(const StepContext &ctx,
+                                           std::vector<BoundaryImpulse> &impulses) const {
+  // -m_i rho0_i (sum dt beta_i) V_b grad W_ib
+  const FluidParticles &p = ctx.particles;
+  add_pair_reactions(ctx, impulses, [&](std::size_t i, const BoundaryPair &q) -> Vec3f {
+    const Vec3f r = p.x[i] - ctx.boundary.x[q.b];
+    return (-p.mass[i] * p.rest_density[i] * impulse_[i] * q.volume_grad_factor) * r;
+  });
 }
 
 double mean_compression(const FluidParticles &p, const std::vector<float> &residual) {

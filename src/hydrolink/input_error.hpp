@@ -1,10 +1,11 @@
-// The one exception type for bad input: the CLI turns it into exit code 2.
+// The one exception type for bad input (a world file, a mesh, a checkpoint, a parameter),
+// thrown from every layer; the CLI turns it into exit code 2.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
-namespace hydrolink::scene {
+namespace hydrolink {
 
 // what() reads "FILE:LINE: <element>: what is wrong" (LINE omitted when unknown).
 class InputError : public std::runtime_error {
@@ -12,4 +13,4 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace hydrolink::scene
+}  // namespace hydrolink

@@ -1,0 +1,28 @@
+#include "hydrolink/sph/forces/force.hpp"
+#include "hydrolink/sph/forces/viscosity.hpp"
+#include "hydrolink/sph/forces/xsph.hpp"
+
+namespace hydrolink::sph {
+namespace {
+
+template <class F>
+constexpr ForceEntry entry() {
+  return {F::kName, F::kDoc, F::kTable, &F::make};
+}
+
+// Accelerations first, velocity filters after them.
+constexpr ForceEntry kForces[] = {entry<Viscosity>(), entry<Xsph>()};
+
+}  // namespace
+
+std::span<const ForceEntry> forces() { return kForces; }
+
+std::vector<std::unique_ptr<Force>> make_forces(const FluidModel &model,
+                                                const FluidParticles &particles) {
+  std::vector<std::unique_ptr<Force>> out;
+  for (const ForceEntry &e : kForces)
+    if (auto force = e.make(model, particles)) out.push_back(std::move(force));
+  return out;
+}
+
+}  // namespace hydrolink::sph

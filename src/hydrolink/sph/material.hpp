@@ -1,0 +1,15 @@
+// A fluid's material: the parameters of one <fluid> element, per phase. Particles carry their
+// phase's values (FluidParticles::rest_density, ::viscosity); stages read them there.
+#pragma once
+
+#include "hydrolink/parameter.hpp"
+
+namespace hydrolink::sph {
+
+inline constexpr Parameter kRestDensity{"density", "kg/m³", 1000, kPositive, "Rest density."};
+inline constexpr Parameter kKinematicViscosity{
+    "viscosity", "m²/s", 1e-6, kNonNegative,
+    "Kinematic viscosity (water: 1e-6), applied by the viscosity force."};
+inline constexpr Parameter kMaterialParameters[] = {kRestDensity, kKinematicViscosity};
+
+}  // namespace hydrolink::sph

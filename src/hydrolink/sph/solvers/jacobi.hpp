@@ -1,0 +1,115 @@
+// Relaxed Jacobi iterations on the pressure Poisson equation in stiffness form, shared by the
+// implicit solvers (DFSPH, IISPH): each iteration measures every particle's residual with the
+// velocities as they stand (the matrix-free form: the pressure applied so far is in them) and
+// updates
+//   beta_i += w residual_i diagonal_i / dt^2,   beta_i >= 0,
+// where diagonal_i is the method's inverse diagonal of the system. Pressure can push but not
+// pull: these are projected Jacobi iterations for the complementarity problem rho* <= rho0,
+// p >= 0, p (rho* - rho0) = 0. Each update uses the signed residual and the stiffness is
+// projected back to >= 0, so stiffness carried over from the last step (the warm start) is
+// taken back where the fluid no longer needs it. Signed Jacobi updates need relaxation to
+// converge; w = 0.5 is the relaxed Jacobi factor of IISPH (Ihmsen et al. 2014, "Implicit
+// incompressible SPH", IEEE TVCG 20(3)). (With increments clamped at zero instead, a whole warm
+// start re-applies old collision impulses and the dam break blows up.)
+#pragma once
+
+#include "hydrolink/sph/solvers/pressure_solver.hpp"
+
+#include <algorithm>
+
+namespace hydrolink::sph {
+
+inline constexpr Parameter kMaxDensityError{
+    "max_density_error", "%", 0.01, kPositive,
+    "Density solve tolerance: average compression over all particles."};
+inline constexpr Parameter kMaxIterations{
+    "max_iterations", "", 100, {1, kInf, false, false},
+    "Iteration cap of each solve; a step whose solve stops there above its tolerance is counted "
+    "in summary.json.", Parameter::Kind::integer};
+
+// Particles with fewer neighbours sit at the free surface (a full 3D neighbourhood at support
+// 4 r holds about 33).
+inline constexpr std::uint16_t kMinNeighboursForDivergence = 20;
+
+class JacobiSolver : public PressureSolver {
+ protected:
+  struct Solve {
+    std::vector<float> &total;  // the solve's stiffness, in: warm start, out: solution
+    float warm_start;           // fraction of the last step's stiffness to start from
+    int min_iterations;
+    float tolerance;  // mean compression, fraction of rest density
+    float dt;
+  };
+  struct Result {
+    int iterations = 0;
+    double error = 0.0;
+    bool converged = true;
+  };
+
+  JacobiSolver(std::size_t state_arrays, const FluidModel &model)
+      : PressureSolver(state_arrays),
+        max_iterations_(static_cast<int>(model.parameters.number(kMaxIterations))) {}
+
+  // diagonal_ must hold the inverse diagonal; residual(i) is the particle's density error.
+  template <class Residual>
+  Result iterate(StepContext &ctx, const Solve &solve, Residual &&residual);
+
+  std::vector<float> diagonal_;
+
+ private:
+  static constexpr float kRelaxation = 0.5f;
+  int max_iterations_;
+  std::vector<float> residual_, increment_;
+};
+
+template <class Residual>
+JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
+                                           Residual &&residual) {
+  FluidParticles &p = ctx.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  std::vector<float> &total = solve.total;
+  const float to_stiffness = 1.0f / (solve.dt * solve.dt);
+  // A free-surface particle that is not being compressed keeps no stiffness from the last step:
+  // re-applied, it would kick the particle off the surface, and expansion is no error that the
+  // iterations would take back (the spray of a still tank).
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    total[i] = ctx.work.neighbour_count[i] < kMinNeighboursForDivergence && !(residual(i) > 0.0f)
+                   ? 0.0f
+                   : solve.warm_start * total[i];
+  apply_stiffness(ctx, total, solve.dt);
+  residual_.resize(n);
+  increment_.resize(n);
+  Result r;
+  for (;; ++r.iterations) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) residual_[i] = residual(i);
+    r.error = mean_compression(p, residual_);
+    if (r.iterations >= solve.min_iterations && r.error <= solve.tolerance) break;
+    if (r.iterations >= max_iterations_) {
+      r.converged = false;
+      break;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      increment_[i] =
+          std::max(kRelaxation * residual_[i] * to_stiffness * diagonal_[i], -total[i]);
+      total[i] += increment_[i];
+    }
+    apply_stiffness(ctx, increment_, solve.dt);
+  }
+  return r;
+}
+
+// Drho_i/Dt = sum_j m_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
+inline float density_rate(const StepContext &ctx, std::int64_t i) {
+  const FluidParticles &p = ctx.particles;
+  const Vec3f xi = p.x[i], vi = p.v[i];
+  float rate =
+      p.rest_density[i] * (vi.dot(ctx.work.boundary_gradient[i]) - ctx.work.boundary_flux[i]);
+  for (const FluidPair &q : ctx.neighbors.fluid.of(i))
+    rate += q.mass_grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
+  return rate;
+}
+
+}  // namespace hydrolink::sph
