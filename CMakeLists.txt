@@ -70,6 +70,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/solvers/pressure_solver.cpp
   src/hydrolink/sph/solvers/dfsph.cpp
   src/hydrolink/sph/solvers/wcsph.cpp
+  src/hydrolink/sph/solvers/iisph.cpp
   src/hydrolink/sph/time_step.cpp
   src/hydrolink/sph/simulation.cpp
   src/hydrolink/driver/build.cpp

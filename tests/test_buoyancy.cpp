@@ -66,6 +66,13 @@ TEST(Buoyancy, BoxesFloatAtTheirDraft) {
   }
 }
 
+TEST(Buoyancy, BoxFloatsAtItsDraftWithIisph) {
+  const Draft d = floating_box_draft(500.0, "iisph");
+  std::printf("  iisph, box of 500 kg/m^3: draft %.2f mm, expected %.2f mm (%+.1f %%)\n",
+              1e3 * d.measured, 1e3 * d.expected, 100.0 * (d.measured / d.expected - 1.0));
+  EXPECT_NEAR(d.measured, d.expected, 0.1 * d.expected);
+}
+
 TEST(Buoyancy, SphereFloatsHalfImmersed) {
   const double radius = 0.03, diameter = 2 * radius;
   auto world = driver::build_world(testing::load_text_world(

@@ -1,5 +1,6 @@
 // Martin & Moyce (1952) dam break: the surge front along the floor against the experiment in
-// ../shared/validation/dam_break_surge_front.csv, within 10 % at every point with T <= 3.
+// ../shared/validation/dam_break_surge_front.csv, within 10 % at every point with T <= 3, for
+// DFSPH and IISPH.
 #include "validation_support.hpp"
 
 #include <gtest/gtest.h>
@@ -74,6 +75,8 @@ void expect_front_follows_martin_moyce(const char *solver) {
 }
 
 TEST(DamBreak, SurgeFrontFollowsMartinMoyce) { expect_front_follows_martin_moyce("dfsph"); }
+
+TEST(DamBreak, IisphSurgeFrontFollowsMartinMoyce) { expect_front_follows_martin_moyce("iisph"); }
 
 }  // namespace
 }  // namespace hydrolink

@@ -97,6 +97,11 @@ TEST(Hydrostatic, DfsphSettlesToRhoGH) {
   expect_at_rest(settle("dfsph", 1.2), 0.001, 0.05);
 }
 
+// The same bounds as DFSPH: IISPH solves the same incompressibility condition.
+TEST(Hydrostatic, IisphSettlesToRhoGH) {
+  expect_at_rest(settle("iisph", 1.2), 0.001, 0.05);
+}
+
 // WCSPH is compressible by design: the Tait equation with c = 10 x the free-fall speed over the
 // 0.24 m column (21.7 m/s) lets the density rise by g h / c^2 = 0.5 % at the floor, 0.25 % on
 // average, and acoustic waves (period 4 H / c = 0.044 s) ring through the column; pressure is

@@ -390,7 +390,7 @@ TEST_F(LoadWorld, NegativeParticleRadius) {
 
 TEST_F(LoadWorld, UnknownSolver) {
   expect_error(world(kRadius + "      <solver>sph2000</solver>\n" + kFluid), "solver", "<solver>",
-               "'sph2000' (expected dfsph or wcsph)");
+               "'sph2000' (expected dfsph, wcsph or iisph)");
 }
 
 // Every declared parameter, of the plugin and of <fluid>, is checked as its table says: a

@@ -90,10 +90,13 @@ TEST_P(StillTank, StaysStableAndInside) {
   };
   testing::run_in_memory(*world, end, observe);
   const double scale = std::sqrt(2.0 * g * c.nz * d), rms = std::sqrt(sum_v2 / std::max(samples, 1L));
-  // DFSPH: its tolerance. WCSPH: g h / c^2 at the floor, see test_hydrostatic.
-  const double tolerance = std::string_view(c.solver) == "wcsph"
-                               ? 0.005
-                               : config.parameters.number(sph::kMaxDensityError) / 100.0;
+  // DFSPH: its tolerance. IISPH stops as soon as the mean compression is below the tolerance
+  // and has no divergence solve, so its steps end just under it, or above it where a solve
+  // stops at max_iterations (a few per cent of the steps here): half as much again. WCSPH:
+  // g h / c^2 at the floor, see test_hydrostatic.
+  const double solve = config.parameters.number(sph::kMaxDensityError) / 100.0;
+  const std::string_view solver = c.solver;
+  const double tolerance = solver == "wcsph" ? 0.005 : solver == "iisph" ? 1.5 * solve : solve;
   std::printf(
       "  %s: %zu particles; after %.1f s: max speed %.3f m/s (bound %.3f), rms %.4f m/s; "
       "mean density error %.4f %% (bound %.4f %%); deepest centre %.2f mm into a wall\n",
@@ -121,7 +124,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{0.025, 16, 12, 16, 2, "dfsph", 1.0},
         // WCSPH at the smallest and largest radius.
         Case{0.0025, 16, 12, 16, 2, "wcsph", 0},
-        Case{0.025, 30, 6, 16, 1, "wcsph", 1.0}),
+        Case{0.025, 30, 6, 16, 1, "wcsph", 1.0},
+        // IISPH at the smallest and largest radius.
+        Case{0.0025, 30, 6, 16, 1, "iisph", 0},
+        Case{0.025, 16, 12, 16, 2, "iisph", 1.0}),
     [](const ::testing::TestParamInfo<Case> &info) {
       std::string n = name(info.param);
       std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(ch); }, '_');

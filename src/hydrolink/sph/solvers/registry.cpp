@@ -1,6 +1,7 @@
 #include "hydrolink/sph/solvers/registry.hpp"
 
 #include "hydrolink/sph/solvers/dfsph.hpp"
+#include "hydrolink/sph/solvers/iisph.hpp"
 #include "hydrolink/sph/solvers/wcsph.hpp"
 
 #include <stdexcept>
@@ -19,7 +20,7 @@ constexpr PressureSolverEntry entry() {
 }
 
 // The first is the default.
-constexpr PressureSolverEntry kSolvers[] = {entry<Dfsph>(), entry<Wcsph>()};
+constexpr PressureSolverEntry kSolvers[] = {entry<Dfsph>(), entry<Wcsph>(), entry<Iisph>()};
 
 }  // namespace
 
