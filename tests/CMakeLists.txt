@@ -5,9 +5,7 @@ include(GoogleTest)
 function(hydrolink_test name label)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE hydrolink_core GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    HYDROLINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HYDROLINK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  target_compile_definitions(${name} PRIVATE HYDROLINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ctest runs tests side by side (-j2): one thread each keeps OpenMP from spinning on a core
   # another test holds. Results do not depend on the thread count.
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1

@@ -1,6 +1,6 @@
 // Martin & Moyce (1952) dam break: the surge front along the floor against the experiment in
-// ../shared/validation/dam_break_surge_front.csv, within 10 % at every point with T <= 3, for
-// DFSPH and IISPH.
+// tests/data/dam_break_surge_front.csv (its source in its header), within 10 % at every point
+// with T <= 3, for DFSPH and IISPH.
 #include "validation_support.hpp"
 
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@ struct Point {
 };
 
 std::vector<Point> experiment() {
-  std::ifstream in(std::string(HYDROLINK_SHARED_DIR) + "/validation/dam_break_surge_front.csv");
-  EXPECT_TRUE(in) << "missing shared/validation/dam_break_surge_front.csv";
+  std::ifstream in(std::string(HYDROLINK_SOURCE_DIR) + "/tests/data/dam_break_surge_front.csv");
+  EXPECT_TRUE(in) << "missing tests/data/dam_break_surge_front.csv";
   std::vector<Point> points;
   std::string line;
   while (std::getline(in, line)) {
