@@ -141,3 +141,9 @@ set_tests_properties(cli.resume PROPERTIES LABELS validation TIMEOUT 600
 # can then take 20 times longer. Passive waiting changes no result, only the time.
 set_tests_properties(cli.diverge cli.determinism cli.determinism_moving_body
                      PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# The parameter tables of docs/world-format.md are the declarations' (hydrolink parameters).
+add_test(NAME cli.doc_parameters
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_parameters.sh ${_cli_bin}
+                 ${PROJECT_SOURCE_DIR}/docs/world-format.md)
+set_tests_properties(cli.doc_parameters PROPERTIES LABELS unit)
