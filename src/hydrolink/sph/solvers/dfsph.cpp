@@ -14,28 +14,8 @@ Dfsph::Dfsph(const FluidModel &model, const FluidParticles &)
       max_divergence_error_(
           static_cast<float>(model.parameters.number(kMaxDivergenceError) / 100.0)) {}
 
-void Dfsph::compute_factor(StepContext &ctx) {
-  FluidParticles &p = ctx.particles;
-  const auto n = static_cast<std::int64_t>(p.size());
-  diagonal_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i];
-    Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
-    float sum_squares = 0.0f;
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
-      const Vec3f g = q.mass_grad_factor * (xi - p.x[q.j]);
-      sum += g;
-      sum_squares += g.squaredNorm();
-    }
-    const float denominator = sum.squaredNorm() + sum_squares;
-    // A particle without neighbours cannot be corrected.
-    diagonal_[i] = denominator > 1e-12f * p.rest_density[i] ? 1.0f / denominator : 0.0f;
-  }
-}
-
 void Dfsph::correct_divergence(StepContext &ctx) {
-  compute_factor(ctx);
+  compute_diagonal(ctx, [](std::int64_t, std::uint32_t) { return 1.0f; });  // alpha_i
   const float dt = ctx.previous_dt;
   auto residual = [&](std::int64_t i) {
     if (ctx.work.neighbour_count[i] < kMinNeighboursForDivergence) return 0.0f;

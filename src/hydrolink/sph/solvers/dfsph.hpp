@@ -38,7 +38,6 @@ class Dfsph final : public JacobiSolver {
  private:
   void correct_divergence(StepContext &ctx) override;
   void correct_density(StepContext &ctx) override;
-  void compute_factor(StepContext &ctx);
 
   float max_density_error_, max_divergence_error_;  // fractions
 };

@@ -19,29 +19,11 @@ Iisph::Iisph(const FluidModel &model, const FluidParticles &)
     : JacobiSolver(kStateArrays, model),
       max_density_error_(static_cast<float>(model.parameters.number(kMaxDensityError) / 100.0)) {}
 
-void Iisph::compute_diagonal(StepContext &ctx) {
-  FluidParticles &p = ctx.particles;
-  const auto n = static_cast<std::int64_t>(p.size());
-  diagonal_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i];
-    Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
-    float sum_squares = 0.0f;  // sum_j m_j |grad W_ij|^2
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
-      const Vec3f g = q.mass_grad_factor * (xi - p.x[q.j]);
-      sum += g;
-      sum_squares += g.squaredNorm() / p.mass[q.j];
-    }
-    const float denominator = sum.squaredNorm() + p.mass[i] * sum_squares;
-    // An isolated particle gets no pressure (the paper's a_ii = 0 case).
-    diagonal_[i] = denominator > 1e-12f * p.rest_density[i] ? 1.0f / denominator : 0.0f;
-  }
-}
-
 void Iisph::correct_density(StepContext &ctx) {
-  compute_diagonal(ctx);
   FluidParticles &p = ctx.particles;
+  // The inverse diagonal -dt^2 / a_ii, with m_i sum_j m_j |grad W_ij|^2 written as
+  // sum_j (m_i / m_j) |m_j grad W_ij|^2.
+  compute_diagonal(ctx, [&](std::int64_t i, std::uint32_t j) { return p.mass[i] / p.mass[j]; });
   const float dt = ctx.dt;
   auto residual = [&](std::int64_t i) {
     return p.density[i] + dt * density_rate(ctx, i) - p.rest_density[i];

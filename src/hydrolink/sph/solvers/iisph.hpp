@@ -34,7 +34,6 @@ class Iisph final : public JacobiSolver {
 
  private:
   void correct_density(StepContext &ctx) override;
-  void compute_diagonal(StepContext &ctx);
 
   float max_density_error_;  // fraction
 };

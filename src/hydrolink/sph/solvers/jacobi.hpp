@@ -50,6 +50,11 @@ class JacobiSolver : public PressureSolver {
       : PressureSolver(state_arrays),
         max_iterations_(static_cast<int>(model.parameters.number(kMaxIterations))) {}
 
+  // diagonal_i = 1 / (|sum_j m_j grad W_ij + rho0_i sum_b V_b grad W_ib|^2
+  //                   + sum_j weight(i, j) |m_j grad W_ij|^2),
+  // 0 for a particle without neighbours (it cannot be corrected).
+  template <class PairWeight>
+  void compute_diagonal(StepContext &ctx, PairWeight &&weight);
   // diagonal_ must hold the inverse diagonal; residual(i) is the particle's density error.
   template <class Residual>
   Result iterate(StepContext &ctx, const Solve &solve, Residual &&residual);
@@ -61,6 +66,26 @@ class JacobiSolver : public PressureSolver {
   int max_iterations_;
   std::vector<float> residual_, increment_;
 };
+
+template <class PairWeight>
+void JacobiSolver::compute_diagonal(StepContext &ctx, PairWeight &&weight) {
+  FluidParticles &p = ctx.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  diagonal_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i];
+    Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
+    float sum_squares = 0.0f;
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+      const Vec3f g = q.mass_grad_factor * (xi - p.x[q.j]);
+      sum += g;
+      sum_squares += weight(i, q.j) * g.squaredNorm();
+    }
+    const float denominator = sum.squaredNorm() + sum_squares;
+    diagonal_[i] = denominator > 1e-12f * p.rest_density[i] ? 1.0f / denominator : 0.0f;
+  }
+}
 
 template <class Residual>
 JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
