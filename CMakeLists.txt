@@ -76,7 +76,8 @@ add_library(hydrolink_core STATIC
   src/hydrolink/driver/build.cpp
   src/hydrolink/driver/run.cpp
   src/hydrolink/driver/progress.cpp
-  src/hydrolink/driver/frame_writer.cpp
+  src/hydrolink/driver/snapshot.cpp
+  src/hydrolink/io/frame_writer.cpp
   src/hydrolink/driver/checkpoint.cpp
   src/hydrolink/driver/divergence_watch.cpp
   src/hydrolink/io/vtk.cpp

@@ -2,6 +2,7 @@
 // wrenches and statistics of a stepped world with a floating box, and they match the world.
 #include "body_worlds.hpp"
 
+#include "hydrolink/driver/snapshot.hpp"
 #include "hydrolink/transport/publisher.hpp"
 
 #include <fmt/format.h>
@@ -101,10 +102,11 @@ TEST(Transport, SubscriberReceivesParticlesPosesWrenchesAndStats) {
   ASSERT_TRUE(subscribe(node, prefix + "/fluid/wrench", inbox, &Inbox::wrenches));
   ASSERT_TRUE(subscribe(node, prefix + "/stats", inbox, &Inbox::stats));
 
-  transport::Publisher publisher(*world);
+  transport::Publisher publisher(world->config);
+  auto snapshot = [&] { return std::make_shared<const io::Snapshot>(driver::take_snapshot(*world)); };
   for (int k = 0; k < 5; ++k) {
     world->step(0.002);
-    publisher.publish(*world, 0.5);
+    publisher.publish(snapshot(), 0.5);
   }
   // Delivery is asynchronous (in-process subscribers are called on transport's thread; others
   // only get what is published after discovery has matched them), so the final state is
@@ -116,7 +118,7 @@ TEST(Transport, SubscriberReceivesParticlesPosesWrenchesAndStats) {
     std::unique_lock lock(inbox->mutex);
     while (!inbox->all_at(time) && std::chrono::steady_clock::now() - start < 10s) {
       lock.unlock();
-      publisher.publish(*world, 0.5);
+      publisher.publish(snapshot(), 0.5);
       ++publications;
       lock.lock();
       inbox->arrived.wait_for(lock, 100ms, [&] { return inbox->all_at(time); });

@@ -153,7 +153,7 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   w.begin(kRigidInputs);
   w.put(position.rigid_inputs.entries());
   w.begin(kRunPosition);
-  w.put(position.frames), w.put(position.impulse), w.put(position.interval);
+  w.put(position.frames), w.put(position.impulse_sums), w.put(position.interval);
   const std::string bytes = w.finish();
   std::filesystem::create_directories(file.parent_path());
   io::write_atomically(file, [&](std::ostream &out) { out.write(bytes.data(), bytes.size()); });
@@ -218,10 +218,10 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   RunPosition position;
   r.begin(kRunPosition);
   position.frames = r.get<int>();
-  r.get(position.impulse);
+  r.get(position.impulse_sums);
   position.interval = r.get<double>();
   r.check_consumed();
-  if (position.impulse.size() != world.config.links.size()) r.fail("link count differs");
+  if (position.impulse_sums.size() != world.config.links.size()) r.fail("link count differs");
   if (!world.rigid && !rigid_inputs.empty()) r.fail("rigid-body inputs for a world without links");
   // They are replayed into DART, which asserts on the non-finite poses that absurd inputs give:
   // each exchange's time step no longer than the fluid's longest (float), its forces and

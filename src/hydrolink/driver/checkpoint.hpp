@@ -25,7 +25,8 @@ namespace hydrolink::driver {
 // What the run loop itself carries across steps, besides the world.
 struct RunPosition {
   int frames = 0;                      // frames written so far
-  std::vector<rigid::Wrench> impulse;  // bodies.csv: wrench * dt summed since the last frame
+  // bodies.csv: per link, wrench * dt summed since the last frame (N s, N m s)
+  std::vector<rigid::Wrench> impulse_sums;
   double interval = 0.0;               // ... over this much simulated time
   coupling::RigidLog rigid_inputs;     // every exchange's rigid inputs so far
 };

@@ -2,9 +2,10 @@
 
 #include "hydrolink/driver/checkpoint.hpp"
 #include "hydrolink/driver/divergence_watch.hpp"
-#include "hydrolink/driver/frame_writer.hpp"
 #include "hydrolink/driver/progress.hpp"
+#include "hydrolink/driver/snapshot.hpp"
 #include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/frame_writer.hpp"
 #include "hydrolink/sph/time_step.hpp"
 #include "hydrolink/transport/publisher.hpp"
 
@@ -95,23 +96,31 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
 
 RunTotals run(World &world, const RunOptions &options, const StepObserver &observer) {
   const double rate = world.config.output.rate;
-  std::optional<FrameWriter> frames;
-  if (options.write_frames) frames.emplace(options.out, world);
+  std::optional<io::FrameWriter> frames;
+  if (options.write_frames) frames.emplace(options.out, world.config);
 
   RunTotals totals;
   std::optional<transport::Publisher> publisher;
-  if (options.publish_rate > 0.0) publisher.emplace(world);
+  if (options.publish_rate > 0.0) publisher.emplace(world.config);
+  // At most one snapshot per step, shared by the frame writer and the publisher.
+  std::shared_ptr<const io::Snapshot> snapshot;
+  auto snapshot_now = [&] {
+    if (!snapshot || snapshot->steps != world.fluid.steps())
+      snapshot = std::make_shared<const io::Snapshot>(take_snapshot(world));
+    return snapshot;
+  };
   const auto run_start = Clock::now();
   double next_publication = 0.0;  // wall-clock seconds since run_start
   auto publish = [&] {
     if (!publisher || seconds_since(run_start) < next_publication) return;
     next_publication = seconds_since(run_start) + 1.0 / options.publish_rate;
-    publisher->publish(world, totals.wall_time > 0.0 ? world.fluid.time() / totals.wall_time : 0.0);
+    publisher->publish(snapshot_now(),
+                       totals.wall_time > 0.0 ? world.fluid.time() / totals.wall_time : 0.0);
   };
   auto write_frame = [&] {
     if (!frames) return;
     const auto start = Clock::now();
-    frames->write(world, totals.frames);
+    frames->write(*snapshot_now(), totals.frames);
     totals.output_time += seconds_since(start);
   };
   // For checkpoints (periodic or on interrupt): a resumed run goes on recording where its
@@ -123,7 +132,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   } else {
     RunPosition position = load_checkpoint(options.resume, world);
     totals.frames = position.frames;
-    if (frames) frames->restore(std::move(position.impulse), position.interval);
+    if (frames) frames->restore(std::move(position.impulse_sums), position.interval);
     rigid_inputs = std::move(position.rigid_inputs);
   }
   // Checkpoint k is taken after the first step that reaches k * checkpoint_every.
@@ -135,7 +144,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   auto save = [&](const std::string &name) {
     RunPosition position{
         totals.frames,
-        frames ? frames->impulse() : std::vector<rigid::Wrench>(world.config.links.size()),
+        frames ? frames->impulse_sums() : std::vector<rigid::Wrench>(world.config.links.size()),
         frames ? frames->interval() : 0.0, rigid_inputs};
     save_checkpoint(options.out / "checkpoints" / name, world, position);
   };
@@ -164,7 +173,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       watch.check(world, s);
       totals.check_time += seconds_since(check_start);
       totals.wall_time += seconds_since(start);
-      if (frames) frames->add_exchange(world, s.dt);
+      if (frames) frames->add_exchange(world.exchange.wrenches, s.dt);
       if (world.rigid) rigid_inputs.record(s.dt, world.exchange.wrenches);
       ++totals.steps;
       ++totals.limited_by[static_cast<std::size_t>(s.limited_by)];

@@ -4,7 +4,6 @@
 // mutex, `working` to the background thread.
 #include "hydrolink/transport/publisher.hpp"
 
-#include "hydrolink/driver/build.hpp"
 #include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
@@ -31,19 +30,6 @@ namespace hydrolink::transport {
 namespace {
 
 namespace msgs = ignition::msgs;
-
-struct Snapshot {
-  double time = 0.0;
-  double real_time_factor = 0.0;
-  std::uint64_t steps = 0;
-  // Particles in the simulation's (z-order) storage order; the background thread sorts by id.
-  std::vector<sph::Vec3f> x, v;
-  std::vector<float> pressure;
-  std::vector<std::int32_t> id;
-  std::vector<rigid::LinkState> links;      // now, as the rigid world reports them
-  std::vector<rigid::Wrench> wrenches;      // of the last exchange, zero before the first
-  std::vector<rigid::Vec3> torque_centers;  // centres of mass the torques are taken about
-};
 
 // The point layout of the particles topic: seven little-endian float32 per particle.
 constexpr const char *kPointFields[] = {"x", "y", "z", "vx", "vy", "vz", "pressure"};
@@ -76,14 +62,14 @@ void set_any(msgs::Any &m, const rigid::Vec3 &v) {
 }  // namespace
 
 struct Publisher::Impl {
-  explicit Impl(const driver::World &world) {
-    const std::string prefix = "/world/" + world.config.name;
-    particles = advertise<msgs::PointCloudPacked>(world, prefix + "/fluid/particles");
-    poses = advertise<msgs::Pose_V>(world, prefix + "/pose/info");
-    wrenches = advertise<msgs::Param_V>(world, prefix + "/fluid/wrench");
-    stats = advertise<msgs::WorldStatistics>(world, prefix + "/stats");
+  explicit Impl(const scene::WorldConfig &config) {
+    const std::string prefix = "/world/" + config.name;
+    particles = advertise<msgs::PointCloudPacked>(config, prefix + "/fluid/particles");
+    poses = advertise<msgs::Pose_V>(config, prefix + "/pose/info");
+    wrenches = advertise<msgs::Param_V>(config, prefix + "/fluid/wrench");
+    stats = advertise<msgs::WorldStatistics>(config, prefix + "/stats");
     // Scoped link names, as gz-sim writes them: "model::link" (nested models: "a::b::link").
-    for (const scene::Link &link : world.config.links)
+    for (const scene::Link &link : config.links)
       link_names.push_back(link.model + "::" + link.name);
 
     auto *frame = cloud.mutable_header()->add_data();
@@ -113,13 +99,12 @@ struct Publisher::Impl {
   }
 
   template <class Message>
-  ignition::transport::Node::Publisher advertise(const driver::World &world,
+  ignition::transport::Node::Publisher advertise(const scene::WorldConfig &config,
                                                  const std::string &topic) {
     // The world's name comes from the SDF file: an unusable one is the user's to fix.
     if (!ignition::transport::TopicUtils::IsValidTopic(topic))
-      throw InputError(
-          fmt::format("{}: <world name=\"{}\">: {} is not a valid transport topic",
-                      world.config.file, world.config.name, topic));
+      throw InputError(fmt::format("{}: <world name=\"{}\">: {} is not a valid transport topic",
+                                   config.file, config.name, topic));
     auto publisher = node.Advertise<Message>(topic);
     if (!publisher) throw std::runtime_error("cannot advertise " + topic);
     return publisher;
@@ -131,40 +116,41 @@ struct Publisher::Impl {
       wake.wait(lock, [&] { return has_pending || stop; });
       // Stopping still sends a waiting snapshot: the last state of a run is not lost.
       if (!has_pending) return;
-      std::swap(pending, working);
+      const Pending working = std::move(pending);
       has_pending = false;
       lock.unlock();
-      send(working);
+      send(*working.snapshot, working.real_time_factor);
       lock.lock();
     }
   }
 
-  void send(const Snapshot &s) {
+  void send(const io::Snapshot &s, double real_time_factor) {
     send_particles(s);
     send_poses(s);
     send_wrenches(s);
     msgs::WorldStatistics stat;
     set_time(*stat.mutable_header()->mutable_stamp(), s.time);
     set_time(*stat.mutable_sim_time(), s.time);
-    stat.set_real_time_factor(s.real_time_factor);
+    stat.set_real_time_factor(real_time_factor);
     stat.set_iterations(s.steps);
     stats.Publish(stat);
   }
 
   // Points in id order, as the VTK frames: ids are 0..n-1 (particles.hpp).
-  void send_particles(const Snapshot &s) {
-    const std::size_t n = s.x.size();
+  void send_particles(const io::Snapshot &s) {
+    const sph::FluidParticles &p = s.particles;
+    const std::size_t n = p.size();
     by_id.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) by_id[s.id[i]] = i;
+    for (std::uint32_t i = 0; i < n; ++i) by_id[p.id[i]] = i;
     std::string &data = *cloud.mutable_data();
     data.resize(n * kPointStep);
     char *out = data.data();
     bool dense = true;
     for (std::uint32_t i : by_id) {
-      dense = dense && s.x[i].allFinite();
-      for (int k = 0; k < 3; ++k) out = put_little_endian(out, s.x[i][k]);
-      for (int k = 0; k < 3; ++k) out = put_little_endian(out, s.v[i][k]);
-      out = put_little_endian(out, s.pressure[i]);
+      dense = dense && p.x[i].allFinite();
+      for (int k = 0; k < 3; ++k) out = put_little_endian(out, p.x[i][k]);
+      for (int k = 0; k < 3; ++k) out = put_little_endian(out, p.v[i][k]);
+      out = put_little_endian(out, p.pressure[i]);
     }
     set_time(*cloud.mutable_header()->mutable_stamp(), s.time);
     cloud.set_width(static_cast<std::uint32_t>(n));
@@ -174,7 +160,7 @@ struct Publisher::Impl {
   }
 
   // Link frames in world coordinates.
-  void send_poses(const Snapshot &s) {
+  void send_poses(const io::Snapshot &s) {
     msgs::Pose_V m;
     set_time(*m.mutable_header()->mutable_stamp(), s.time);
     for (std::size_t k = 0; k < s.links.size(); ++k) {
@@ -201,7 +187,7 @@ struct Publisher::Impl {
   // Param's map field changes layout under -fsanitize=thread (protobuf's map_field.h) while
   // Debian's libignition-msgs8 is not instrumented: a ThreadSanitizer build must compile this
   // file and its test with -U__SANITIZE_THREAD__.
-  void send_wrenches(const Snapshot &s) {
+  void send_wrenches(const io::Snapshot &s) {
     msgs::Param_V m;
     set_time(*m.mutable_header()->mutable_stamp(), s.time);
     for (std::size_t k = 0; k < s.wrenches.size(); ++k) {
@@ -219,49 +205,33 @@ struct Publisher::Impl {
   ignition::transport::Node::Publisher particles, poses, wrenches, stats;
   std::vector<std::string> link_names;
 
+  struct Pending {
+    std::shared_ptr<const io::Snapshot> snapshot;
+    double real_time_factor = 0.0;
+  };
   std::mutex mutex;
   std::condition_variable wake;
-  Snapshot pending;          // guarded by mutex
+  Pending pending;           // guarded by mutex
   bool has_pending = false;  // guarded by mutex
   bool stop = false;         // guarded by mutex
 
-  Snapshot spare;  // simulation thread only
   // Background thread only; the point cloud is kept so that its data buffer is reused.
-  Snapshot working;
   std::vector<std::uint32_t> by_id;
   msgs::PointCloudPacked cloud;
 
   std::thread thread;
 };
 
-Publisher::Publisher(const driver::World &world) : impl_(std::make_unique<Impl>(world)) {}
+Publisher::Publisher(const scene::WorldConfig &config)
+    : impl_(std::make_unique<Impl>(config)) {}
 
 Publisher::~Publisher() = default;
 
-void Publisher::publish(const driver::World &world, double real_time_factor) {
-  Snapshot &s = impl_->spare;
-  const sph::FluidParticles &p = world.fluid.particles();
-  s.time = world.fluid.time();
-  s.real_time_factor = real_time_factor;
-  s.steps = world.fluid.steps();
-  s.x = p.x;
-  s.v = p.v;
-  s.pressure = p.pressure;
-  s.id = p.id;
-  if (world.rigid)
-    world.rigid->read_links(s.links);
-  else
-    s.links.clear();
-  const std::size_t links = world.config.links.size();
-  s.wrenches = world.exchange.wrenches;
-  s.wrenches.resize(links);  // empty until the first exchange
-  s.torque_centers.resize(links);
-  for (std::size_t k = 0; k < links; ++k)
-    s.torque_centers[k] = world.exchange.links[k].center_of_mass;
+void Publisher::publish(std::shared_ptr<const io::Snapshot> snapshot, double real_time_factor) {
   {
     std::lock_guard lock(impl_->mutex);
-    // A snapshot still waiting comes back as the spare: it is overwritten next time.
-    std::swap(impl_->pending, s);
+    // A snapshot still waiting is dropped for this newer one.
+    impl_->pending = {std::move(snapshot), real_time_factor};
     impl_->has_pending = true;
   }
   impl_->wake.notify_one();

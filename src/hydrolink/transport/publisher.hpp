@@ -10,11 +10,10 @@
 // See publisher.cpp for the layout of each message.
 #pragma once
 
-#include <memory>
+#include "hydrolink/io/snapshot.hpp"
+#include "hydrolink/scene/world_config.hpp"
 
-namespace hydrolink::driver {
-struct World;
-}
+#include <memory>
 
 namespace hydrolink::transport {
 
@@ -22,17 +21,16 @@ class Publisher {
  public:
   // Advertises the topics and starts the background thread. Throws InputError when the
   // world's name cannot be part of a topic name.
-  explicit Publisher(const driver::World &world);
+  explicit Publisher(const scene::WorldConfig &config);
   // Sends the last snapshot handed over if it is still waiting, then stops the thread.
   ~Publisher();
   Publisher(const Publisher &) = delete;
   Publisher &operator=(const Publisher &) = delete;
 
-  // Called on the simulation thread (one thread at a time) at the publishing rate: copies the
-  // particles' positions, velocities and pressures, the links' current states, the last
-  // exchange's wrenches, the time, the step count and real_time_factor, then returns without
-  // waiting. A snapshot the background thread has not picked up yet is replaced by this one.
-  void publish(const driver::World &world, double real_time_factor);
+  // Called on the simulation thread (one thread at a time) at the publishing rate; returns
+  // without waiting. A snapshot the background thread has not picked up yet is replaced by this
+  // one.
+  void publish(std::shared_ptr<const io::Snapshot> snapshot, double real_time_factor);
 
  private:
   struct Impl;

@@ -5,32 +5,35 @@
 // of each link averaged over the frame interval, and joints.csv when they have joints.
 #pragma once
 
-#include "hydrolink/driver/build.hpp"
 #include "hydrolink/io/bodies_csv.hpp"
 #include "hydrolink/io/bodies_vtk.hpp"
 #include "hydrolink/io/file_series.hpp"
 #include "hydrolink/io/frames_csv.hpp"
 #include "hydrolink/io/joints_csv.hpp"
+#include "hydrolink/io/snapshot.hpp"
+#include "hydrolink/scene/world_config.hpp"
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <vector>
 
-namespace hydrolink::driver {
+namespace hydrolink::io {
 
 class FrameWriter {
  public:
-  FrameWriter(const std::filesystem::path &out, const World &world);
+  FrameWriter(const std::filesystem::path &out, const scene::WorldConfig &config);
 
   // After every exchange: adds its wrenches, weighted by its time step, to the frame's mean.
-  void add_exchange(const World &world, double dt);
-  void write(const World &world, int frame);
+  void add_exchange(std::span<const rigid::Wrench> wrenches, double dt);
+  void write(const Snapshot &snapshot, int frame);
 
-  // The bodies.csv averages in progress (checkpoints).
-  const std::vector<rigid::Wrench> &impulse() const { return impulse_; }
+  // The bodies.csv means in progress (checkpoints): per link, the fluid's impulse since the
+  // last frame (force: N s, torque: N m s, sums of wrench * dt), over interval() seconds.
+  const std::vector<rigid::Wrench> &impulse_sums() const { return impulse_; }
   double interval() const { return interval_; }
-  void restore(std::vector<rigid::Wrench> impulse, double interval) {
-    impulse_ = std::move(impulse);
+  void restore(std::vector<rigid::Wrench> impulse_sums, double interval) {
+    impulse_ = std::move(impulse_sums);
     interval_ = interval;
   }
 
@@ -40,19 +43,19 @@ class FrameWriter {
     scene::Pose pose;  // in the world (static) or in its link's frame
     int link;          // -1: static
   };
-  std::string write_surfaces(int frame, double time);
+  std::string write_surfaces(int frame, const Snapshot &snapshot);
 
   std::filesystem::path out_;
   io::FrameIndex index_;
   io::FileSeries fluid_series_, bodies_series_;
   bool vtk_, bgeo_;
+  std::vector<scene::Link> links_;
+  std::vector<scene::Joint> joints_config_;
   std::optional<io::BodyTable> bodies_;
   std::optional<io::JointTable> joints_;
-  std::vector<rigid::JointState> joint_states_;
   std::vector<rigid::Wrench> impulse_;  // sum of wrench * dt since the last frame
   double interval_ = 0.0;
-  std::vector<rigid::LinkState> states_;
   std::vector<Surface> surfaces_;
 };
 
-}  // namespace hydrolink::driver
+}  // namespace hydrolink::io

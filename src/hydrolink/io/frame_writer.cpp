@@ -1,4 +1,4 @@
-#include "hydrolink/driver/frame_writer.hpp"
+#include "hydrolink/io/frame_writer.hpp"
 
 #include "hydrolink/boundary/shape_mesh.hpp"
 #include "hydrolink/io/bgeo.hpp"
@@ -8,7 +8,7 @@
 
 #include <algorithm>
 
-namespace hydrolink::driver {
+namespace hydrolink::io {
 namespace {
 
 std::filesystem::path prepared(const std::filesystem::path &out) {
@@ -33,75 +33,72 @@ scene::TriangleMesh surface_of(const scene::Shape &shape, const scene::WorldConf
 
 }  // namespace
 
-FrameWriter::FrameWriter(const std::filesystem::path &out, const World &world)
+FrameWriter::FrameWriter(const std::filesystem::path &out, const scene::WorldConfig &config)
     : out_(prepared(out)),
       index_(out_ / "frames.csv"),
       fluid_series_(out_ / "fluid.vtk.series"),
       bodies_series_(out_ / "bodies.vtk.series"),
-      vtk_(world.config.output.vtk),
-      bgeo_(world.config.output.bgeo),
-      impulse_(world.config.links.size()) {
-  if (world.rigid) bodies_.emplace(out_ / "bodies.csv");
-  const auto &joints = world.config.joints;
-  if (world.rigid &&
-      std::any_of(joints.begin(), joints.end(), [](const scene::Joint &j) { return j.dofs == 1; }))
+      vtk_(config.output.vtk),
+      bgeo_(config.output.bgeo),
+      links_(config.links),
+      joints_config_(config.joints),
+      impulse_(config.links.size()) {
+  if (!links_.empty()) bodies_.emplace(out_ / "bodies.csv");
+  if (!links_.empty() && std::any_of(joints_config_.begin(), joints_config_.end(),
+                                     [](const scene::Joint &j) { return j.dofs == 1; }))
     joints_.emplace(out_ / "joints.csv");
-  for (const scene::Collision &c : world.config.static_collisions)
-    surfaces_.push_back({surface_of(c.shape, world.config), c.pose, -1});
-  for (std::size_t k = 0; k < world.config.links.size(); ++k)
-    for (const scene::Collision &c : world.config.links[k].collisions)
-      surfaces_.push_back({surface_of(c.shape, world.config), c.pose, static_cast<int>(k)});
+  for (const scene::Collision &c : config.static_collisions)
+    surfaces_.push_back({surface_of(c.shape, config), c.pose, -1});
+  for (std::size_t k = 0; k < config.links.size(); ++k)
+    for (const scene::Collision &c : config.links[k].collisions)
+      surfaces_.push_back({surface_of(c.shape, config), c.pose, static_cast<int>(k)});
 }
 
-std::string FrameWriter::write_surfaces(int frame, double time) {
+std::string FrameWriter::write_surfaces(int frame, const Snapshot &snapshot) {
   if (surfaces_.empty()) return "";
   std::vector<io::SurfacePart> parts;
   for (const Surface &s : surfaces_) {
-    const scene::Pose pose = s.link < 0 ? s.pose : states_[s.link].pose * s.pose;
+    const scene::Pose pose = s.link < 0 ? s.pose : snapshot.links[s.link].pose * s.pose;
     parts.push_back({&s.mesh, pose, s.link + 1});
   }
   const std::string file = fmt::format("bodies/bodies_{:06d}.vtk", frame);
-  io::write_bodies_vtk(out_ / file, parts, time);
-  bodies_series_.add(file, time);
+  io::write_bodies_vtk(out_ / file, parts, snapshot.time);
+  bodies_series_.add(file, snapshot.time);
   return file;
 }
 
-void FrameWriter::add_exchange(const World &world, double dt) {
+void FrameWriter::add_exchange(std::span<const rigid::Wrench> wrenches, double dt) {
   for (std::size_t k = 0; k < impulse_.size(); ++k) {
-    impulse_[k].force += dt * world.exchange.wrenches[k].force;
-    impulse_[k].torque += dt * world.exchange.wrenches[k].torque;
+    impulse_[k].force += dt * wrenches[k].force;
+    impulse_[k].torque += dt * wrenches[k].torque;
   }
   interval_ += dt;
 }
 
-void FrameWriter::write(const World &world, int frame) {
-  const double time = world.fluid.time();
+void FrameWriter::write(const Snapshot &snapshot, int frame) {
+  const double time = snapshot.time;
   io::FrameFiles files;
   if (vtk_) {
     files.vtk = fmt::format("fluid/fluid_{:06d}.vtk", frame);
-    io::write_fluid_vtk(out_ / files.vtk, world.fluid.particles(), time);
+    io::write_fluid_vtk(out_ / files.vtk, snapshot.particles, time);
     fluid_series_.add(files.vtk, time);
   }
   if (bgeo_) {
     files.bgeo = fmt::format("fluid/fluid_{:06d}.bgeo", frame);
-    io::write_fluid_bgeo(out_ / files.bgeo, world.fluid.particles(), time);
+    io::write_fluid_bgeo(out_ / files.bgeo, snapshot.particles, time);
   }
-  if (world.rigid) world.rigid->read_links(states_);
-  files.bodies = write_surfaces(frame, time);
+  files.bodies = write_surfaces(frame, snapshot);
   index_.add(frame, time, files);
   if (bodies_) {
     std::vector<rigid::Wrench> mean(impulse_.size());
     if (interval_ > 0.0)
       for (std::size_t k = 0; k < mean.size(); ++k)
         mean[k] = {impulse_[k].force / interval_, impulse_[k].torque / interval_};
-    bodies_->add(time, world.config.links, states_, mean);
+    bodies_->add(time, links_, snapshot.links, mean);
   }
-  if (joints_) {
-    world.rigid->read_joints(joint_states_);
-    joints_->add(time, world.config.joints, joint_states_, world.exchange.commands);
-  }
+  if (joints_) joints_->add(time, joints_config_, snapshot.joints, snapshot.commands);
   impulse_.assign(impulse_.size(), {});
   interval_ = 0.0;
 }
 
-}  // namespace hydrolink::driver
+}  // namespace hydrolink::io
