@@ -166,7 +166,7 @@ TEST(Bgeo, FrameMatchesTheVtkFrameOfTheSameState) {
   EXPECT_EQ(bgeo.magic, "BgeoV");
   EXPECT_EQ(bgeo.version, 5);
   EXPECT_EQ(bgeo.counts[0], static_cast<std::int32_t>(n));
-  EXPECT_EQ(bgeo.counts[4], 4);  // point attributes
+  EXPECT_EQ(bgeo.counts[4], 5);  // point attributes
   EXPECT_EQ(bgeo.counts[7], 1);  // detail attributes
 
   struct Expected {
@@ -175,7 +175,7 @@ TEST(Bgeo, FrameMatchesTheVtkFrameOfTheSameState) {
     std::int32_t type;
   };
   const Expected point_attributes[] = {
-      {"velocity", 3, 5}, {"density", 1, 0}, {"pressure", 1, 0}, {"id", 1, 1}};
+      {"velocity", 3, 5}, {"density", 1, 0}, {"pressure", 1, 0}, {"id", 1, 1}, {"phase", 1, 1}};
   ASSERT_EQ(bgeo.point_attributes.size(), std::size(point_attributes));
   for (std::size_t k = 0; k < std::size(point_attributes); ++k) {
     const BgeoAttribute &a = bgeo.point_attributes[k];
@@ -201,12 +201,14 @@ TEST(Bgeo, FrameMatchesTheVtkFrameOfTheSameState) {
   const std::size_t rho = offset_of(bgeo.point_attributes, "density");
   const std::size_t pr = offset_of(bgeo.point_attributes, "pressure");
   const std::size_t id = offset_of(bgeo.point_attributes, "id");
+  const std::size_t phase = offset_of(bgeo.point_attributes, "phase");
   std::size_t mismatches = 0;
   float max_speed = 0.0f;
   for (std::size_t k = 0; k < n; ++k) {
     const auto &x = bgeo.positions[k];
     const auto &w = bgeo.point_words[k];
     bool same = x[3] == 1.0f && static_cast<std::int32_t>(w[id]) == vtk.ids[k] &&
+                static_cast<std::int32_t>(w[phase]) == vtk.ints.at("phase")[k] &&
                 vtk.ids[k] == static_cast<std::int32_t>(k) &&
                 as_float(w[rho]) == vtk.floats.at("density")[k] &&
                 as_float(w[pr]) == vtk.floats.at("pressure")[k];

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
@@ -90,6 +92,7 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
     }
     EXPECT_EQ(last.floats.at("density")[id], p.density[i]);
     EXPECT_EQ(last.floats.at("pressure")[id], p.pressure[i]);
+    EXPECT_EQ(last.ints.at("phase")[id], p.phase[i]);
   }
 
   std::ifstream summary_file(out / "summary.json");
@@ -98,6 +101,15 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   EXPECT_EQ(summary.at("boundary_particles"), world->boundary.size());
   EXPECT_EQ(summary.at("steps"), totals.steps);
   EXPECT_EQ(summary.at("frames"), 3);
+  // The stages account for the step time: all but the output add up to wall_time_s (what is
+  // left is the bookkeeping between them).
+  double staged = 0.0;
+  for (const auto &[name, seconds] : summary.at("stages").items())
+    if (name != "output") staged += seconds.get<double>();
+  const double wall = summary.at("wall_time_s");
+  std::printf("  stages: %.4f s of %.4f s of wall time\n", staged, wall);
+  EXPECT_NEAR(staged, wall, 0.05 * wall + 1e-3);
+  EXPECT_TRUE(summary.at("stages").contains("density solve"));
   EXPECT_EQ(summary.at("solver"), "dfsph");
   EXPECT_NEAR(summary.at("sim_time_s").get<double>(), 0.02, 1e-9);
   for (const char *key : {"wall_time_s", "real_time_factor", "mean_density_error_percent",
@@ -126,8 +138,8 @@ TEST(Output, BgeoOnlyFramesAreListedAndSized) {
     const std::string bgeo = fmt::format("fluid/fluid_{:06d}.bgeo", rows);
     EXPECT_EQ(line.substr(line.size() - bgeo.size()), bgeo) << line;
     EXPECT_NE(line.find(",,bodies/"), std::string::npos) << line;  // no .vtk frame
-    // 144 bytes of header, attribute definitions and trailer, 40 per point (see io/bgeo.hpp).
-    EXPECT_EQ(fs::file_size(out / bgeo), 144 + 40 * world->fluid.particles().size());
+    // 161 bytes of header, attribute definitions and trailer, 44 per point (see io/bgeo.hpp).
+    EXPECT_EQ(fs::file_size(out / bgeo), 161 + 44 * world->fluid.particles().size());
     ++rows;
   }
   EXPECT_EQ(rows, 2);

@@ -21,6 +21,7 @@ struct VtkFrame {
   std::vector<float> points;
   std::map<std::string, std::vector<float>> floats;  // velocity, density, pressure
   std::vector<std::int32_t> ids;
+  std::map<std::string, std::vector<std::int32_t>> ints;  // id, phase
 };
 
 template <class T>
@@ -76,10 +77,11 @@ inline VtkFrame read_vtk(const std::filesystem::path &path) {
     }
     in.get();
     if (type == "int")
-      f.ids = read_big_endian<std::int32_t>(in, n);
+      f.ints[name] = read_big_endian<std::int32_t>(in, n);
     else
       f.floats[name] = read_big_endian<float>(in, components * n);
   }
+  f.ids = f.ints["id"];
   return f;
 }
 

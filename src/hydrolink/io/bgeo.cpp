@@ -56,13 +56,14 @@ void write_fluid_bgeo(const std::filesystem::path &file, const sph::FluidParticl
   buf.reserve(n * 40 + 256);
   for (char c : {'B', 'g', 'e', 'o', 'V'}) buf.push_back(c);
   put_big_endian(buf, std::int32_t{5});
-  // Points only, four point attributes, the time as the one detail attribute.
-  for (std::int32_t count : {static_cast<std::int32_t>(n), 0, 0, 0, 4, 0, 0, 1})
+  // Points only, five point attributes, the time as the one detail attribute.
+  for (std::int32_t count : {static_cast<std::int32_t>(n), 0, 0, 0, 5, 0, 0, 1})
     put_big_endian(buf, count);
   put_attribute(buf, "velocity", 3, HoudiniType::kVector);
   put_attribute(buf, "density", 1, HoudiniType::kFloat);
   put_attribute(buf, "pressure", 1, HoudiniType::kFloat);
   put_attribute(buf, "id", 1, HoudiniType::kInt);
+  put_attribute(buf, "phase", 1, HoudiniType::kInt);  // the index of its <fluid> in the file
   for (std::uint32_t i : by_id) {
     for (int k = 0; k < 3; ++k) put_big_endian(buf, p.x[i][k]);
     put_big_endian(buf, 1.0f);
@@ -70,6 +71,7 @@ void write_fluid_bgeo(const std::filesystem::path &file, const sph::FluidParticl
     put_big_endian(buf, p.density[i]);
     put_big_endian(buf, p.pressure[i]);
     put_big_endian(buf, p.id[i]);
+    put_big_endian(buf, static_cast<std::int32_t>(p.phase[i]));
   }
   put_attribute(buf, "time", 1, HoudiniType::kFloat);
   put_big_endian(buf, static_cast<float>(time));

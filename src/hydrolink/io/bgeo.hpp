@@ -1,6 +1,6 @@
 // Houdini's classic binary geometry (.bgeo, "Bgeo" version 5, big-endian) of the fluid
 // particles, as partio and Houdini read it: points only, with the same point attributes as the
-// VTK frames (velocity, density, pressure, id) and the frame time as a detail attribute.
+// VTK frames (velocity, density, pressure, id, phase) and the frame time as a detail attribute.
 // Particles are written in id order.
 #pragma once
 

@@ -44,6 +44,8 @@ void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticle
   scalars("density", "float", [&](std::uint32_t i) { return p.density[i]; });
   scalars("pressure", "float", [&](std::uint32_t i) { return p.pressure[i]; });
   scalars("id", "int", [&](std::uint32_t i) { return p.id[i]; });
+  // The index of the particle's <fluid> in the world file.
+  scalars("phase", "int", [&](std::uint32_t i) { return static_cast<std::int32_t>(p.phase[i]); });
   put_text(buf, "\n");
   write_atomically(path, [&](std::ostream &out) {
     out.write(buf.data(), static_cast<std::streamsize>(buf.size()));

@@ -1,6 +1,7 @@
 // Legacy VTK (version 3.0, binary, big-endian) polydata of the fluid particles: points as
 // float, one vertex cell per point so ParaView draws them, and point data velocity (3
-// components), density, pressure, id. Particles are written in id order.
+// components), density, pressure, id and phase (the index of its <fluid>). Particles are
+// written in id order.
 #pragma once
 
 #include "hydrolink/sph/particles.hpp"
