@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Plots the dam-break surge front that tests/test_dam_break.cpp measured (it writes
-# dam_break_front.csv into its working directory, build/tests) against Martin and Moyce (1952).
+# dam_break_front_dfsph.csv and dam_break_front_iisph.csv into its working directory,
+# build/tests) against Martin and Moyce (1952).
 #   docs/plot_dam_break.sh [MEASURED_CSV] [OUT_PNG]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-measured=${1:-build/tests/dam_break_front.csv}
+measured=${1:-build/tests/dam_break_front_dfsph.csv}
 out=${2:-docs/dam_break_front.png}
-experiment=../shared/validation/dam_break_surge_front.csv
+experiment=tests/data/dam_break_surge_front.csv
 gnuplot <<GP
 set terminal pngcairo size 800,560 font "sans,11"
 set output "$out"
