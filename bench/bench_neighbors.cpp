@@ -11,7 +11,7 @@
 
 namespace {
 
-using hydrolink::sph::Vec3f;
+using hydrolink::Vec3f;
 
 void BM_FindNeighbors(benchmark::State &state) {
   const int side = static_cast<int>(state.range(0));

@@ -25,8 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   static const std::array<const char *, 3> extensions{".stl", ".obj", ".dae"};
   const std::filesystem::path file =
       scratch.path() / (std::string("mesh") + extensions[data[0] % 3]);
-  const hydrolink::scene::Vec3 scale =
-      (data[0] / 3) % 2 == 0 ? hydrolink::scene::Vec3(1, 1, 1) : hydrolink::scene::Vec3(-1, 2, 0.5);
+  const hydrolink::Vec3 scale =
+      (data[0] / 3) % 2 == 0 ? hydrolink::Vec3(1, 1, 1) : hydrolink::Vec3(-1, 2, 0.5);
   hydrolink::fuzz::write_file(file, data + 1, size - 1);
   try {
     (void)hydrolink::scene::read_mesh_file(file.string(), scale);

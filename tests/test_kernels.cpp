@@ -95,7 +95,7 @@ TYPED_TEST(KernelTest, GradientMatchesFiniteDifference) {
     // error is ~1e-9 (~1e-4 across the jump of the cubic's third derivative at q = 1/2) and the
     // rounding error of value() itself, ~1e-7 of W(0) / step, stays below 1e-4 of g_max.
     const double e = 5e-3 * h;
-    auto w = [&](const Vec3d &p) {
+    auto w = [&](const Vec3 &p) {
       return static_cast<double>(kernel.value(static_cast<float>(p.norm())));
     };
     double worst = 0.0;
@@ -104,11 +104,11 @@ TYPED_TEST(KernelTest, GradientMatchesFiniteDifference) {
       Vec3f dir(normal(rng), normal(rng), normal(rng));
       const Vec3f r = radius(rng) * dir.normalized();
       const Vec3f gf = kernel.gradient(r);
-      const Vec3d g = gf.cast<double>();
-      const Vec3d rd = r.cast<double>();
-      Vec3d fd;
+      const Vec3 g = gf.cast<double>();
+      const Vec3 rd = r.cast<double>();
+      Vec3 fd;
       for (int a = 0; a < 3; ++a) {
-        const Vec3d s = e * Vec3d::Unit(a);
+        const Vec3 s = e * Vec3::Unit(a);
         fd[a] = (8.0 * (w(rd + s) - w(rd - s)) - (w(rd + 2.0 * s) - w(rd - 2.0 * s))) / (12.0 * e);
       }
       const double err = (g - fd).norm() / (g.norm() + 1e-2 * g_max);

@@ -23,7 +23,6 @@ namespace {
 
 using boundary::MeshDistance;
 using scene::TriangleMesh;
-using scene::Vec3;
 
 std::string mesh_path(const std::string &name) {
   return std::string(HYDROLINK_SOURCE_DIR) + "/tests/meshes/" + name;

@@ -29,7 +29,7 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   const scene::WorldConfig config = testing::test_world("tiny_tank.sdf");
   auto world = driver::build_world(config);
   const std::size_t n = world->fluid.particles().size();
-  std::vector<sph::Vec3f> initial(n);
+  std::vector<Vec3f> initial(n);
   for (std::size_t i = 0; i < n; ++i)
     initial[world->fluid.particles().id[i]] = world->fluid.particles().x[i];
 

@@ -24,7 +24,6 @@ namespace hydrolink {
 namespace {
 
 using scene::TriangleMesh;
-using scene::Vec3;
 constexpr double kPi = std::numbers::pi;
 
 Vec3 corner(const TriangleMesh &m, const std::array<std::uint32_t, 3> &t, int k) {

@@ -16,7 +16,6 @@
 
 namespace hydrolink::boundary {
 
-using Vec3 = scene::Vec3;
 
 // Points on the surface about `spacing` apart: each vertex once, each edge's interior once
 // (ceil(length / spacing) intervals), and in each triangle rows parallel to its longest edge,

@@ -31,7 +31,7 @@ MovingBoundary::MovingBoundary(const std::vector<scene::Link> &links, double par
   for (std::size_t k = 0; k < links.size(); ++k) {
     const std::size_t first = local_x_.size();
     for (const scene::Collision &c : links[k].collisions)
-      for (const scene::Vec3 &p : sample_surface(erode(c.shape, offset), spacing))
+      for (const Vec3 &p : sample_surface(erode(c.shape, offset), spacing))
         local_x_.push_back((c.pose * p).cast<float>());
     count_[k] = local_x_.size() - first;
     local_link_.resize(local_x_.size(), static_cast<std::uint16_t>(k));

@@ -14,7 +14,6 @@
 
 namespace hydrolink::boundary {
 
-using sph::Vec3f;
 
 class MovingBoundary {
  public:

@@ -13,7 +13,6 @@
 
 namespace hydrolink::boundary {
 
-using Vec3 = scene::Vec3;
 
 // Points on the surface of a finite shape, in its own frame, at most about `spacing` apart.
 std::vector<Vec3> sample_surface(const scene::Shape &shape, double spacing);

@@ -17,7 +17,6 @@ namespace hydrolink::boundary {
 namespace {
 
 using scene::TriangleMesh;
-using scene::Vec3;
 
 // Lattice counts above this are far over any triangle budget; capping them keeps the
 // conversion to int defined for any edge length.

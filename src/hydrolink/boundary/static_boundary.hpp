@@ -16,7 +16,6 @@
 
 namespace hydrolink::boundary {
 
-using sph::Vec3f;
 
 class StaticBoundary {
  public:

@@ -22,7 +22,7 @@ void advance_rigid(const RigidSide &side, double dt, ExchangeState &state) {
   }
 }
 
-rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const rigid::Vec3 &center_of_mass,
+rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_of_mass,
                         double dt) {
   // The angular impulse is about the world origin; about c it is L - c x J.
   return {impulse.linear / dt, (impulse.angular - center_of_mass.cross(impulse.linear)) / dt};

@@ -43,7 +43,7 @@ void advance_rigid(const RigidSide &side, double dt, ExchangeState &state);
 
 // Force and torque about the centre of mass that a constant wrench needs to deliver `impulse`
 // over dt.
-rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const rigid::Vec3 &center_of_mass,
+rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_of_mass,
                         double dt);
 
 }  // namespace hydrolink::coupling

@@ -23,8 +23,8 @@ void RigidLog::replay(const RigidSide &side, ExchangeState &state) const {
   for (std::size_t at = 0; at < entries_.size(); at += stride()) {
     const double *e = entries_.data() + at + 1;
     for (rigid::Wrench &w : state.wrenches) {
-      w.force = rigid::Vec3(e[0], e[1], e[2]);
-      w.torque = rigid::Vec3(e[3], e[4], e[5]);
+      w.force = Vec3(e[0], e[1], e[2]);
+      w.torque = Vec3(e[3], e[4], e[5]);
       e += 6;
     }
     advance_rigid(side, entries_[at], state);

@@ -25,12 +25,12 @@ sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::Any
     const auto mass = static_cast<float>(fluid.density() * volume);
     for (const scene::Block &b : fluid.blocks) {
       const Eigen::Vector3i n =
-          ((b.max - b.min) / d + Eigen::Vector3d::Constant(1e-6)).array().floor().cast<int>();
+          ((b.max - b.min) / d + Vec3::Constant(1e-6)).array().floor().cast<int>();
       for (int i = 0; i < n.x(); ++i)
         for (int j = 0; j < n.y(); ++j)
           for (int k = 0; k < n.z(); ++k) {
-            const Eigen::Vector3d x =
-                b.min + Eigen::Vector3d(radius + i * d, radius + j * d, radius + k * d);
+            const Vec3 x =
+                b.min + Vec3(radius + i * d, radius + j * d, radius + k * d);
             p.add(x.cast<float>(), mass, static_cast<float>(fluid.density()),
                   static_cast<float>(fluid.viscosity()), static_cast<std::uint8_t>(phase));
           }
@@ -48,7 +48,7 @@ std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Col
   for (const scene::Collision &c : shapes) distance.emplace_back(c.shape);
   std::size_t count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector3d x = p.x[i].cast<double>();
+    const Vec3 x = p.x[i].cast<double>();
     for (std::size_t k = 0; k < shapes.size(); ++k)
       if (distance[k](shapes[k].pose.inverse() * x, 0.5 * radius) < 0.5 * radius) {
         remove[i] = true;

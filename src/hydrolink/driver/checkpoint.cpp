@@ -184,7 +184,7 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
       particles.arrays());
   // Positions become integer cell and plane tile coordinates: finite, and within 1e9 m (farther
   // than any run gets, and no float-to-integer overflow).
-  for (const sph::Vec3f &x : particles.x)
+  for (const Vec3f &x : particles.x)
     if (!(x.array().abs() <= 1e9f).all())
       r.fail("a particle position is not finite or beyond 1e9 m");
   // Frames list the particles by id: the ids must be 0 .. n - 1, each once.

@@ -57,7 +57,7 @@ void DivergenceWatch::check_walls(const World &world) const {
     bool near_wall = false;
     for (const sph::BoundaryPair &q : n.boundary.of(i)) near_wall |= view.owner[q.b] == 0;
     if (!near_wall) continue;
-    const Eigen::Vector3d x = p.x[i].cast<double>();
+    const Vec3 x = p.x[i].cast<double>();
     for (std::size_t k = 0; k < walls_.size(); ++k)
       if (walls_[k](to_wall_[k] * x, r) < -r) {
         std::int64_t seen = first.load();
@@ -68,7 +68,7 @@ void DivergenceWatch::check_walls(const World &world) const {
   }
   if (first.load() == count) return;
   const std::int64_t i = first.load();
-  const Eigen::Vector3d x = p.x[i].cast<double>();
+  const Vec3 x = p.x[i].cast<double>();
   std::size_t k = 0;
   while (k + 1 < walls_.size() && !(walls_[k](to_wall_[k] * x, r) < -r)) ++k;
   const scene::Collision &c = world.config.static_collisions[k];
@@ -86,23 +86,27 @@ void DivergenceWatch::check_walls(const World &world) const {
 // motion is noise). Checked every step, so a violent blow-up stops at once.
 void DivergenceWatch::check_energy(const World &world, double dt) {
   const sph::FluidParticles &p = world.fluid.particles();
-  const Eigen::Vector3d g = world.fluid.model().gravity.cast<double>();
+  const Vec3 g = world.fluid.model().gravity.cast<double>();
   if (world.fluid.time() - window_start_ >= kEnergyWindow) start_energy_window(world);
-  // Gravity's work over the advection x += dt v, exactly.
-  double supply = dt * sph::deterministic_sum(p.size(), [&](std::size_t i) {
-                    return double(p.mass[i]) * g.dot(p.v[i].cast<double>());
-                  });
+  // In one pass: gravity's power (its work over the advection x += dt v is dt times it,
+  // exactly) and the kinetic energy.
+  const Eigen::Vector2d sums = sph::deterministic_sum(p.size(), [&](std::size_t i) {
+    const double m = p.mass[i];
+    return Eigen::Vector2d(m * g.dot(p.v[i].cast<double>()),
+                           0.5 * m * double(p.v[i].squaredNorm()));
+  });
+  double supply = dt * sums[0];
   // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
   const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
   for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {
     const rigid::LinkState &link = world.exchange.links[k];
     const sph::BoundaryImpulse &j = impulses[k + 1];
-    const Eigen::Vector3d about_com = j.angular - link.center_of_mass.cross(j.linear);
+    const Vec3 about_com = j.angular - link.center_of_mass.cross(j.linear);
     supply += std::abs(j.linear.dot(link.linear_velocity)) +
               std::abs(about_com.dot(link.angular_velocity));
   }
   window_supply_ += std::max(supply, 0.0);
-  const double energy = fluid_kinetic_energy(p);
+  const double energy = sums[1];
   const double allowed = 1.5 * window_energy_ + 2.0 * window_supply_ + noise_;
   if (energy > allowed)
     throw sph::DivergenceError(

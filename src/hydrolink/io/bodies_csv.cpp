@@ -17,8 +17,8 @@ void BodyTable::add(double time, std::span<const scene::Link> links,
   for (std::size_t k = 0; k < links.size(); ++k) {
     const rigid::LinkState &s = states[k];
     const Eigen::Quaterniond q(s.pose.linear());
-    const rigid::Vec3 &c = s.center_of_mass, &v = s.linear_velocity, &w = s.angular_velocity;
-    const rigid::Vec3 &f = mean_wrenches[k].force, &t = mean_wrenches[k].torque;
+    const Vec3 &c = s.center_of_mass, &v = s.linear_velocity, &w = s.angular_velocity;
+    const Vec3 &f = mean_wrenches[k].force, &t = mean_wrenches[k].torque;
     fmt::format_to(
         std::back_inserter(rows),
         "{:.9g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"

@@ -14,8 +14,8 @@ namespace {
 
 void put_points(std::vector<char> &buf, std::span<const SurfacePart> parts) {
   for (const SurfacePart &part : parts)
-    for (const scene::Vec3 &v : part.mesh->vertices) {
-      const scene::Vec3 w = part.pose * v;
+    for (const Vec3 &v : part.mesh->vertices) {
+      const Vec3 w = part.pose * v;
       for (int k = 0; k < 3; ++k) put_big_endian(buf, static_cast<float>(w[k]));
     }
 }

@@ -23,7 +23,7 @@ struct Snapshot {
   // The fluid's constant wrench on each link over the last exchange (zero before the first),
   // its torque about torque_centers[k], the link's centre of mass at that exchange's start.
   std::vector<rigid::Wrench> wrenches;
-  std::vector<rigid::Vec3> torque_centers;
+  std::vector<Vec3> torque_centers;
   // One per WorldConfig::joints entry, now; and the controllers' commands of the last rigid
   // step (empty when no controller runs).
   std::vector<rigid::JointState> joints;

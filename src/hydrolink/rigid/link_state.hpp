@@ -2,11 +2,12 @@
 // coordinates (the coupling contract of ../shared/ARCHITECTURE.md).
 #pragma once
 
+#include "hydrolink/types.hpp"
+
 #include <Eigen/Geometry>
 
 namespace hydrolink::rigid {
 
-using Vec3 = Eigen::Vector3d;
 
 struct LinkState {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // link frame

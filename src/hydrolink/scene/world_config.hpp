@@ -6,6 +6,7 @@
 #include "hydrolink/parameter.hpp"
 #include "hydrolink/sph/material.hpp"
 #include "hydrolink/sph/model.hpp"
+#include "hydrolink/types.hpp"
 
 #include <Eigen/Geometry>
 
@@ -19,7 +20,6 @@
 
 namespace hydrolink::scene {
 
-using Vec3 = Eigen::Vector3d;
 using Pose = Eigen::Isometry3d;
 
 // Shapes, in the collision's own frame, as SDF defines them.

@@ -15,8 +15,8 @@
 namespace hydrolink::sph {
 
 struct BoundaryImpulse {
-  Vec3d linear = Vec3d::Zero();   // N s, on the owner
-  Vec3d angular = Vec3d::Zero();  // N m s, on the owner, about the world origin
+  Vec3 linear = Vec3::Zero();   // N s, on the owner
+  Vec3 angular = Vec3::Zero();  // N m s, on the owner, about the world origin
 };
 
 // Adds to out[owner] minus on_fluid(i, pair), the impulse (N s) fluid particle i received from
@@ -34,7 +34,7 @@ void add_pair_reactions(const StepContext &ctx, std::vector<BoundaryImpulse> &ou
     const std::size_t end = std::min(n, (block + 1) * kReductionBlock);
     for (std::size_t i = block * kReductionBlock; i < end; ++i)
       for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
-        const Vec3d on_owner = -on_fluid(i, q).template cast<double>();
+        const Vec3 on_owner = -on_fluid(i, q).template cast<double>();
         BoundaryImpulse &s = sums[ctx.boundary.owner[q.b]];
         s.linear += on_owner;
         s.angular += ctx.boundary.x[q.b].template cast<double>().cross(on_owner);

@@ -6,26 +6,36 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace hydrolink::sph {
 
 inline constexpr std::size_t kReductionBlock = 2048;
 
-// Sum of f(i) for i in [0, n), in double, deterministic.
+// Sum of f(i) for i in [0, n), deterministic: in double for a scalar f, else in f's own type
+// (a fixed-size Eigen vector of doubles, to take several sums in one pass).
 template <class F>
-double deterministic_sum(std::size_t n, F &&f) {
+auto deterministic_sum(std::size_t n, F &&f) {
+  using Value = decltype(f(std::size_t{0}));
+  using Sum = std::conditional_t<std::is_arithmetic_v<Value>, double, Value>;
+  const auto zero = [] {
+    if constexpr (std::is_arithmetic_v<Sum>)
+      return Sum(0);
+    else
+      return Sum(Sum::Zero());
+  };
   const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
-  std::vector<double> partial(blocks, 0.0);
+  std::vector<Sum> partial(blocks, zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
-    double s = 0.0;
+    Sum s = zero();
     const std::size_t end = std::min(n, (b + 1) * kReductionBlock);
     for (std::size_t i = b * kReductionBlock; i < end; ++i) s += f(i);
     partial[b] = s;
   }
-  double total = 0.0;
-  for (double p : partial) total += p;
+  Sum total = zero();
+  for (const Sum &p : partial) total += p;
   return total;
 }
 

@@ -1,12 +1,5 @@
-// Numeric types of the fluid core: particle state in single precision (fast, SIMD-friendly),
-// sums over bodies and the whole fluid in double.
+// Numeric types of the fluid core: particle state in single precision (Vec3f: fast,
+// SIMD-friendly), sums over bodies and the whole fluid in double (Vec3).
 #pragma once
 
-#include <Eigen/Core>
-
-namespace hydrolink::sph {
-
-using Vec3f = Eigen::Vector3f;
-using Vec3d = Eigen::Vector3d;
-
-}  // namespace hydrolink::sph
+#include "hydrolink/types.hpp"

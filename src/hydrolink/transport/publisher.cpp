@@ -48,13 +48,13 @@ void set_time(msgs::Time &t, double seconds) {
   t.set_nsec(static_cast<std::int32_t>(ns % 1'000'000'000));
 }
 
-void set_vector(msgs::Vector3d &m, const rigid::Vec3 &v) {
+void set_vector(msgs::Vector3d &m, const Vec3 &v) {
   m.set_x(v.x());
   m.set_y(v.y());
   m.set_z(v.z());
 }
 
-void set_any(msgs::Any &m, const rigid::Vec3 &v) {
+void set_any(msgs::Any &m, const Vec3 &v) {
   m.set_type(msgs::Any::VECTOR3D);
   set_vector(*m.mutable_vector3d_value(), v);
 }
