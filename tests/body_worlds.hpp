@@ -58,14 +58,18 @@ inline std::string sphere_model(const std::string &name, const std::string &pose
                      Eigen::Vector3d::Constant(0.4 * m * r * r), extra);
 }
 
+// A <collision> box of full size (sx, sy, sz), centred at (x, y, z), unrotated.
+inline std::string box_collision(const char *name, double x, double y, double z, double sx,
+                                 double sy, double sz) {
+  return fmt::format(
+      "        <collision name=\"{}\"><pose>{:.6g} {:.6g} {:.6g} 0 0 0</pose><geometry><box>"
+      "<size>{:.6g} {:.6g} {:.6g}</size></box></geometry></collision>\n",
+      name, x, y, z, sx, sy, sz);
+}
+
 inline std::string tank_world(const TankSpec &t, const std::string &models) {
   const double s = t.side, h = t.height, w = 0.05;
-  auto wall = [&](const char *name, double x, double y, double z, double sx, double sy, double sz) {
-    return fmt::format(
-        "        <collision name=\"{}\"><pose>{:.6g} {:.6g} {:.6g} 0 0 0</pose><geometry><box>"
-        "<size>{:.6g} {:.6g} {:.6g}</size></box></geometry></collision>\n",
-        name, x, y, z, sx, sy, sz);
-  };
+  const auto wall = box_collision;
   return fmt::format(
       "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\">\n  <world name=\"tank\">\n"
       "    <gravity>0 0 -9.81</gravity>\n"

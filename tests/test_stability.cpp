@@ -37,12 +37,7 @@ std::string name(const Case &c) {
 std::string still_tank(const Case &c) {
   const double d = 2.0 * c.radius, lx = c.nx * d, ly = c.ny * d, depth = c.nz * d;
   const double w = c.wall * 4.0 * c.radius, h = 1.5 * depth;
-  auto box = [&](const char *n, double x, double y, double z, double sx, double sy, double sz) {
-    return fmt::format(
-        "<collision name=\"{}\"><pose>{:.6g} {:.6g} {:.6g} 0 0 0</pose><geometry><box><size>"
-        "{:.6g} {:.6g} {:.6g}</size></box></geometry></collision>\n",
-        n, x, y, z, sx, sy, sz);
-  };
+  const auto box = testing::box_collision;
   return fmt::format(
       "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"still\">\n"
       "<gravity>0 0 -9.81</gravity>\n"

@@ -25,18 +25,6 @@ Simulation::Simulation(FluidModel model, FluidParticles particles)
   slot_.advect = profile_.add("advect");
 }
 
-std::vector<const Stage *> Simulation::stages() const {
-  std::vector<const Stage *> out{solver_.get()};
-  for (const auto &f : forces_) out.push_back(f.get());
-  return out;
-}
-
-std::vector<Stage *> Simulation::stages() {
-  std::vector<Stage *> out{solver_.get()};
-  for (const auto &f : forces_) out.push_back(f.get());
-  return out;
-}
-
 void Simulation::restore(FluidParticles particles, const Clock &clock) {
   particles_ = std::move(particles);
   time_ = clock.time;

@@ -15,6 +15,8 @@
 #include "hydrolink/sph/step_context.hpp"
 
 #include <memory>
+#include <type_traits>
+#include <vector>
 
 namespace hydrolink::sph {
 
@@ -33,8 +35,8 @@ class Simulation {
   };
   Clock clock() const { return {time_, dt_, steps_}; }
   // The stages that carry state, solver first: what checkpoints save.
-  std::vector<const Stage *> stages() const;
-  std::vector<Stage *> stages();
+  std::vector<const Stage *> stages() const { return stages_of(*this); }
+  std::vector<Stage *> stages() { return stages_of(*this); }
   void restore(FluidParticles particles, const Clock &clock);
 
   // Advances by one step no longer than max_dt. Throws DivergenceError.
@@ -53,6 +55,13 @@ class Simulation {
   std::size_t steps() const { return steps_; }
 
  private:
+  template <class Self, class StagePtr = std::conditional_t<std::is_const_v<Self>, const Stage *,
+                                                           Stage *>>
+  static std::vector<StagePtr> stages_of(Self &self) {
+    std::vector<StagePtr> out{self.solver_.get()};
+    for (const auto &f : self.forces_) out.push_back(f.get());
+    return out;
+  }
   void sort_and_find_neighbors(const BoundaryView &boundary);
   void add_gravity();
   void predict_velocity(const StepContext &ctx);

@@ -21,10 +21,14 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
   TimeStepBound &by = ctx.stats.limited_by;
   float dt = m.max_time_step;
   by = TimeStepBound::max_time_step;
-  if (const float g = m.gravity.norm(); g > 0.0f && kGravityStepFactor * std::sqrt(m.diameter() / g) < dt)
-    dt = kGravityStepFactor * std::sqrt(m.diameter() / g), by = TimeStepBound::gravity;
-  if (bound < dt) dt = bound, by = TimeStepBound::solver;
-  if (limit < dt) dt = limit, by = TimeStepBound::output;
+  // Shortens the step to `candidate` when that is shorter, recording which bound decided it.
+  const auto tighten = [&](float candidate, TimeStepBound bound_kind) {
+    if (candidate < dt) dt = candidate, by = bound_kind;
+  };
+  if (const float g = m.gravity.norm(); g > 0.0f)
+    tighten(kGravityStepFactor * std::sqrt(m.diameter() / g), TimeStepBound::gravity);
+  tighten(bound, TimeStepBound::solver);
+  tighten(limit, TimeStepBound::output);
   if (p.size() == 0) return dt;
   auto speed = [&](std::size_t i) { return (p.v[i] + ctx.previous_dt * p.a[i]).norm(); };
   const std::size_t fastest = deterministic_argmax(p.size(), speed);
@@ -38,8 +42,7 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
                     m.speed_limit()));
   // A moving body must not pass through the fluid's particles in one step either.
   const float fastest_speed = std::max(v, ctx.boundary.max_speed);
-  if (fastest_speed > 0.0f && m.cfl * m.diameter() / fastest_speed < dt)
-    dt = m.cfl * m.diameter() / fastest_speed, by = TimeStepBound::cfl;
+  if (fastest_speed > 0.0f) tighten(m.cfl * m.diameter() / fastest_speed, TimeStepBound::cfl);
   const float floor = std::min(m.min_time_step, limit);
   if (dt < floor) dt = floor, by = TimeStepBound::min_time_step;
   // Split what is left before the limit into two equal steps rather than leave a sliver.
