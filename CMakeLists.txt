@@ -52,6 +52,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/boundary/shape_mesh.cpp
   src/hydrolink/boundary/moving_boundary.cpp
   src/hydrolink/boundary/boundary_set.cpp
+  src/hydrolink/rigid/factory.cpp
   src/hydrolink/rigid/gz/gz_world.cpp
   src/hydrolink/coupling/exchange.cpp
   src/hydrolink/coupling/rigid_log.cpp

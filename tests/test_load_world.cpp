@@ -299,14 +299,20 @@ TEST_F(LoadWorld, ReadsTheLinksAndJointsOfMovingModels) {
                                  "      <pose>1 0 0 0 0 0</pose>\n"
                                  "      <link name=\"base\">\n"
                                  "        <pose>0 0 2 0 0 0</pose>\n"
-                                 "        <inertial><pose>0 0 0.1 0 0 0</pose><mass>3</mass>\n"
+                                 "        <inertial><pose>0 0 0.1 0 0 1.5707963267948966</pose>\n"
+                                 "          <mass>3</mass><inertia><ixx>1</ixx><iyy>2</iyy><izz>3</izz>"
+                                 "</inertia>\n"
                                  "        </inertial>\n" +
                                      collision("hull", "<box><size>1 1 1</size></box>") +
                                      "      </link>\n"
-                                     "      <link name=\"tip\"><pose>0 1 2 0 0 0</pose></link>\n"
+                                     "      <link name=\"tip\"><pose>0 1 2 0 0 1.5707963267948966</pose>"
+                                     "</link>\n"
                                      "      <joint name=\"hinge\" type=\"revolute\">\n"
+                                     "        <pose>0.5 0 0 0 0 0</pose>\n"
                                      "        <parent>base</parent><child>tip</child>\n"
-                                     "        <axis><xyz>0 0 1</xyz></axis>\n"
+                                     "        <axis><xyz expressed_in=\"__model__\">1 0 0</xyz>\n"
+                                     "          <dynamics><damping>0.3</damping><friction>0.1</friction>"
+                                     "</dynamics></axis>\n"
                                      "      </joint>\n"
                                      "    </model>\n");
   const WorldConfig c = load_world(write(text));
@@ -326,6 +332,14 @@ TEST_F(LoadWorld, ReadsTheLinksAndJointsOfMovingModels) {
   EXPECT_EQ(c.joints[0].type, "revolute");
   EXPECT_EQ(c.joints[0].parent, "base");
   EXPECT_EQ(c.joints[0].child, "tip");
+  // The inertia tensor turned out of its inertial frame (90 degrees about z) into the link's.
+  EXPECT_TRUE(base.inertia.isApprox(Vec3(2, 1, 3).asDiagonal().toDenseMatrix(), 1e-12))
+      << base.inertia;
+  // The model's x axis in the tip's frame (turned 90 degrees about z): -y.
+  EXPECT_TRUE(c.joints[0].axis.isApprox(Vec3(0, -1, 0), 1e-12)) << c.joints[0].axis.transpose();
+  EXPECT_DOUBLE_EQ(c.joints[0].damping, 0.3);
+  EXPECT_DOUBLE_EQ(c.joints[0].friction, 0.1);
+  EXPECT_TRUE(c.joints[0].pose_in_child.translation().isApprox(Vec3(0.5, 0, 0)));
 }
 
 TEST_F(LoadWorld, MovingLinkWithZeroMass) {

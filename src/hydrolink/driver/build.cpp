@@ -1,7 +1,7 @@
 #include "hydrolink/driver/build.hpp"
 
 #include "hydrolink/boundary/sampling.hpp"
-#include "hydrolink/rigid/gz/gz_world.hpp"
+#include "hydrolink/rigid/factory.hpp"
 #include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
@@ -108,8 +108,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel));
   control::Controllers controllers(config);
-  std::unique_ptr<rigid::RigidWorld> rigid;
-  if (!config.links.empty()) rigid = rigid::make_gz_world(config);
+  std::unique_ptr<rigid::RigidWorld> rigid = rigid::make_rigid_world(config);
   auto world =
       std::unique_ptr<World>(new World{config,
                                        std::move(boundary),

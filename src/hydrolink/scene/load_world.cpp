@@ -258,6 +258,10 @@ class SceneReader {
                           link.Name(), model, out.mass));
     }
     out.center_of_mass = to_eigen(link.Inertial().Pose().Pos());
+    // ignition::math::Inertial::Moi() is already turned by the inertial pose into the link frame.
+    const ignition::math::Matrix3d moi = link.Inertial().Moi();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) out.inertia(r, c) = moi(r, c);
     for (uint64_t c = 0; c < link.CollisionCount(); ++c) {
       out.collisions.push_back(read_collision(*link.CollisionByIndex(c), model, link.Name(), true));
     }
@@ -275,6 +279,10 @@ class SceneReader {
     Joint out{model, joint.Name(), type == names.end() ? "invalid" : type->second,
               joint.ParentLinkName(), joint.ChildLinkName()};
     out.location = where(joint.Element(), file_);
+    ignition::math::Pose3d in_child;
+    if (const sdf::Errors e = joint.SemanticPose().Resolve(in_child, joint.ChildLinkName());
+        e.empty())
+      out.pose_in_child = to_eigen(in_child);
     const bool one_dof = joint.Type() == sdf::JointType::REVOLUTE ||
                          joint.Type() == sdf::JointType::CONTINUOUS ||
                          joint.Type() == sdf::JointType::PRISMATIC;
@@ -287,6 +295,13 @@ class SceneReader {
         if (axis.Upper() < 1e15) out.upper = axis.Upper();
       }
       if (axis.Effort() >= 0) out.effort = axis.Effort();
+      ignition::math::Vector3d xyz;
+      if (const sdf::Errors e = axis.ResolveXyz(xyz, joint.ChildLinkName()); !e.empty())
+        fail_at(joint.Element(), file_,
+                "cannot resolve the axis in the child link's frame: " + trim(e.front().Message()));
+      out.axis = to_eigen(xyz).normalized();
+      out.damping = axis.Damping();
+      out.friction = axis.Friction();
     }
     config_.joints.push_back(std::move(out));
   }

@@ -70,6 +70,9 @@ struct Link {
   Pose pose = Pose::Identity();        // initial link frame in world coordinates
   double mass = 0.0;                   // kg
   Vec3 center_of_mass = Vec3::Zero();  // in the link frame
+  // About the centre of mass, in the link frame's axes (SDF's <inertia> rotated out of the
+  // inertial frame), kg m^2.
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
   std::vector<Collision> collisions;   // poses relative to the link frame
   std::string location{};
 };
@@ -82,6 +85,11 @@ struct Joint {
   double lower = -std::numeric_limits<double>::infinity();  // rad or m
   double upper = std::numeric_limits<double>::infinity();
   double effort = std::numeric_limits<double>::infinity();  // |effort| bound, N m or N
+  // Of one-degree-of-freedom joints: the unit axis in the child link's frame, and <dynamics>.
+  Vec3 axis = Vec3::UnitZ();
+  double damping = 0.0;   // N m s/rad or N s/m
+  double friction = 0.0;  // N m or N
+  Pose pose_in_child = Pose::Identity();  // the joint frame, in the child link's frame
   std::string location{};
 };
 
