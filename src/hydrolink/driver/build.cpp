@@ -84,12 +84,8 @@ sph::Simulation make_simulation(const scene::WorldConfig &config, sph::FluidMode
 
 }  // namespace
 
-sph::FluidModel make_fluid_model(const scene::WorldConfig &config) {
-  return sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
-}
-
 std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
-  sph::FluidModel model = make_fluid_model(config);
+  sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
   const double r = config.particle_radius();
   sph::FluidParticles particles = fill_blocks(config, model.kernel, r);
   const std::size_t removed_by_walls = remove_overlaps(particles, config.static_collisions, r);

@@ -32,8 +32,6 @@ struct World {
 // Boundary particles are this many fluid particle diameters apart.
 inline constexpr double kBoundarySpacing = 0.8;
 
-sph::FluidModel make_fluid_model(const scene::WorldConfig &config);
-
 // Throws InputError when the configuration cannot be run (e.g. no fluid particle left).
 std::unique_ptr<World> build_world(const scene::WorldConfig &config);
 

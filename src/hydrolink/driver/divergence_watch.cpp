@@ -11,9 +11,17 @@
 
 namespace hydrolink::driver {
 
+namespace {
+
+// Of particle i, J.
+double kinetic_energy(const sph::FluidParticles &p, std::size_t i) {
+  return 0.5 * double(p.mass[i]) * double(p.v[i].squaredNorm());
+}
+
+}  // namespace
+
 double fluid_kinetic_energy(const sph::FluidParticles &p) {
-  return sph::deterministic_sum(
-      p.size(), [&](std::size_t i) { return 0.5 * double(p.mass[i]) * double(p.v[i].squaredNorm()); });
+  return sph::deterministic_sum(p.size(), [&](std::size_t i) { return kinetic_energy(p, i); });
 }
 
 DivergenceWatch::DivergenceWatch(const World &world) {
@@ -91,9 +99,8 @@ void DivergenceWatch::check_energy(const World &world, double dt) {
   // In one pass: gravity's power (its work over the advection x += dt v is dt times it,
   // exactly) and the kinetic energy.
   const Eigen::Vector2d sums = sph::deterministic_sum(p.size(), [&](std::size_t i) {
-    const double m = p.mass[i];
-    return Eigen::Vector2d(m * g.dot(p.v[i].cast<double>()),
-                           0.5 * m * double(p.v[i].squaredNorm()));
+    return Eigen::Vector2d(double(p.mass[i]) * g.dot(p.v[i].cast<double>()),
+                           kinetic_energy(p, i));
   });
   double supply = dt * sums[0];
   // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
