@@ -5,7 +5,7 @@
 
 namespace hydrolink::coupling {
 
-void advance_rigid(const RigidSide &side, double dt, ExchangeState &state) {
+void advance_rigid(const RigidSide &side, double dt, Exchange &state) {
   rigid::RigidWorld &rigid = *side.rigid;
   const int steps = std::max(1, static_cast<int>(std::ceil(dt / rigid.max_step() - 1e-9)));
   const double h = dt / steps;
@@ -28,8 +28,8 @@ rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_
   return {impulse.linear / dt, (impulse.angular - center_of_mass.cross(impulse.linear)) / dt};
 }
 
-const sph::StepStats &exchange(sph::Simulation &fluid, boundary::BoundarySet &boundary,
-                               const RigidSide &side, ExchangeState &state, double max_dt) {
+const sph::StepStats &step(sph::Simulation &fluid, boundary::BoundarySet &boundary,
+                           const RigidSide &side, Exchange &state, double max_dt) {
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();

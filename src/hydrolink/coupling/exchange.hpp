@@ -13,8 +13,8 @@
 
 namespace hydrolink::coupling {
 
-// What crossed between the two sides in the last exchange.
-struct ExchangeState {
+// The exchange: what crossed between the two sides in the last coupled step.
+struct Exchange {
   std::vector<rigid::LinkState> links;  // at the start of the exchange
   std::vector<rigid::Wrench> wrenches;  // the fluid's, applied over the exchange
   // Joint states and commands of the last rigid sub-step, one per scene joint.
@@ -33,13 +33,14 @@ struct RigidSide {
   control::Controllers *controllers = nullptr;
 };
 
-// Throws sph::DivergenceError.
-const sph::StepStats &exchange(sph::Simulation &fluid, boundary::BoundarySet &boundary,
-                               const RigidSide &side, ExchangeState &state, double max_dt);
+// One coupled step: the fluid step and the rigid sub-steps over the same dt, recording in
+// `state` what crossed. Throws sph::DivergenceError.
+const sph::StepStats &step(sph::Simulation &fluid, boundary::BoundarySet &boundary,
+                           const RigidSide &side, Exchange &state, double max_dt);
 
 // The rigid half of an exchange: dt in equal steps no longer than the rigid world's own, each
 // re-applying state.wrenches and the controllers' fresh efforts.
-void advance_rigid(const RigidSide &side, double dt, ExchangeState &state);
+void advance_rigid(const RigidSide &side, double dt, Exchange &state);
 
 // Force and torque about the centre of mass that a constant wrench needs to deliver `impulse`
 // over dt.

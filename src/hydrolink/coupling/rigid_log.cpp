@@ -18,7 +18,7 @@ void RigidLog::record(double dt, std::span<const rigid::Wrench> wrenches) {
   }
 }
 
-void RigidLog::replay(const RigidSide &side, ExchangeState &state) const {
+void RigidLog::replay(const RigidSide &side, Exchange &state) const {
   state.wrenches.resize(links_);
   for (std::size_t at = 0; at < entries_.size(); at += stride()) {
     const double *e = entries_.data() + at + 1;

@@ -20,7 +20,7 @@ class RigidLog {
   void record(double dt, std::span<const rigid::Wrench> wrenches);
   // Steps side's rigid world (as built, at t = 0) through every recorded exchange, leaving in
   // state what the last one left (wrenches, joint states, commands).
-  void replay(const RigidSide &side, ExchangeState &state) const;
+  void replay(const RigidSide &side, Exchange &state) const;
 
   std::size_t exchanges() const { return entries_.size() / stride(); }
   // Flat: per exchange dt, then force and torque (x, y, z each) per link.

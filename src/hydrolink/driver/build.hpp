@@ -19,13 +19,13 @@ struct World {
   sph::Simulation fluid;
   std::unique_ptr<rigid::RigidWorld> rigid;  // null when no model moves
   control::Controllers controllers;
-  coupling::ExchangeState exchange;
+  coupling::Exchange exchange;
   std::size_t removed_by_walls = 0;  // fluid lattice points inside or on a static collision
   std::size_t removed_by_links = 0;  // ... on a moving link at its initial pose
 
   // One exchange (fluid step and rigid sub-steps) no longer than max_dt.
   const sph::StepStats &step(double max_dt) {
-    return coupling::exchange(fluid, boundary, {rigid.get(), &controllers}, exchange, max_dt);
+    return coupling::step(fluid, boundary, {rigid.get(), &controllers}, exchange, max_dt);
   }
 };
 
