@@ -55,7 +55,6 @@ add_library(hydrolink_core STATIC
   src/hydrolink/rigid/factory.cpp
   src/hydrolink/rigid/gz/gz_world.cpp
   src/hydrolink/coupling/exchange.cpp
-  src/hydrolink/coupling/rigid_log.cpp
   src/hydrolink/control/travelling_wave.cpp
   src/hydrolink/control/controllers.cpp
   src/hydrolink/sph/particles.cpp

@@ -1,6 +1,6 @@
 // libFuzzer target: driver::load_checkpoint() on arbitrary checkpoint files, against two small
 // worlds built once (fuzz/worlds/checkpoint_fluid.sdf: no moving model; checkpoint_link.sdf:
-// one floating box, so rigid-body inputs are replayed). After a checkpoint is accepted, the
+// one floating box, so a rigid-body state is restored). After a checkpoint is accepted, the
 // target does what a resumed run does first: writes a fluid frame and takes one exchange.
 //
 // Input: one mode byte, then the body. Mode % 4: 0 and 1, the fluid world; 2, the link world
@@ -21,8 +21,8 @@
 
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/driver/checkpoint.hpp"
-#include "hydrolink/io/vtk.hpp"
 #include "hydrolink/input_error.hpp"
+#include "hydrolink/io/vtk.hpp"
 #include "hydrolink/scene/load_world.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
@@ -91,12 +91,8 @@ struct Target {
   const hydrolink::fuzz::ScratchDir scratch;
   for (std::uint8_t k = 0; k < 2; ++k) {
     driver::World &world = *targets[k].world;
-    driver::RunPosition position{0, std::vector<rigid::Wrench>(world.config.links.size()), 0.0,
-                                 coupling::RigidLog(world.config.links.size())};
-    for (int step = 0; step < 3; ++step) {
-      const sph::StepStats &s = world.step(0.001);
-      if (world.rigid) position.rigid_inputs.record(s.dt, world.exchange.wrenches);
-    }
+    driver::RunPosition position{0, std::vector<rigid::Wrench>(world.config.links.size()), 0.0};
+    for (int step = 0; step < 3; ++step) world.step(0.001);
     position.frames = 1;
     const fs::path file = scratch.path() / "checkpoint.bin";
     driver::save_checkpoint(file, world, position);

@@ -92,7 +92,7 @@ class Checkpoint : public ::testing::Test {
 // Output at 25 frames/s: frames 5..8 (t = 0.2 ... 0.32) after resuming.
 TEST_F(Checkpoint, ResumedRunWritesTheSameBytes) { expect_identical_resume(floating_box, 4); }
 
-// No moving link: nothing to replay. Output at 100 frames/s: frames 17..32.
+// No moving link: no rigid state. Output at 100 frames/s: frames 17..32.
 TEST_F(Checkpoint, ResumedFluidOnlyRunWritesTheSameBytes) {
   expect_identical_resume([] { return driver::build_world(testing::test_world("tiny_tank.sdf")); },
                           16);

@@ -1,7 +1,8 @@
 // Joint-level control. Before every rigid step the coupling hands each controller the time and
 // the state of its model's joints, and applies the efforts it returns, bounded by each joint's
 // <limit><effort>. A new controller (a CPG, say) is one file implementing Controller plus one
-// line in the table of controllers.cpp.
+// line in the table of controllers.cpp. Controllers keep no state between calls, so
+// checkpoints save none of theirs; one that does must add its state to driver/checkpoint.
 #pragma once
 
 #include "hydrolink/rigid/link_state.hpp"

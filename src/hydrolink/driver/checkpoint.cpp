@@ -1,7 +1,7 @@
 #include "hydrolink/driver/checkpoint.hpp"
 
-#include "hydrolink/io/atomic_file.hpp"
 #include "hydrolink/input_error.hpp"
+#include "hydrolink/io/atomic_file.hpp"
 
 #include <fmt/format.h>
 
@@ -24,8 +24,8 @@ struct Section {
   char tag[5];
   std::uint32_t version;
 };
-constexpr Section kClock{"CLCK", 1}, kParticles{"PART", 2}, kStages{"STGE", 1},
-    kWalls{"WALL", 1}, kRigidInputs{"RIGD", 1}, kRunPosition{"RUNP", 1};
+constexpr Section kClock{"CLCK", 1}, kParticles{"PART", 2}, kStages{"STGE", 1}, kWalls{"WALL", 1},
+    kRigid{"RIGD", 2}, kRunPosition{"RUNP", 1};
 
 std::uint64_t fnv1a(const char *data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -127,6 +127,35 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+// The rigid engine asserts on non-finite poses, so every number of its state and of the last
+// exchange must be finite and within 1e9 (m, rad, m/s, N, N m: far beyond any run), and each
+// list as long as the world's links or joints.
+void check_rigid(const Reader &r, const World &world, const std::vector<double> &state,
+                 const coupling::Exchange &e) {
+  if (!world.rigid && !state.empty()) r.fail("a rigid-body state for a world without links");
+  const std::size_t links = world.rigid ? world.config.links.size() : 0;
+  const std::size_t joints = world.rigid ? world.config.joints.size() : 0;
+  if (e.wrenches.size() != links) r.fail("the last exchange has another number of links");
+  for (std::size_t n : {e.joints.size(), e.commands.size(), e.efforts.size()})
+    if (n != 0 && n != joints) r.fail("the last exchange has another number of joints");
+  const auto in_range = [](const double *x, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k)
+      if (!(std::abs(x[k]) <= 1e9)) return false;
+    return true;
+  };
+  const auto all_in_range = [&](const auto &items) {
+    return in_range(reinterpret_cast<const double *>(items.data()),
+                    items.size() * sizeof(items[0]) / sizeof(double));
+  };
+  if (!in_range(state.data(), state.size())) r.fail("a rigid-body state number is out of range");
+  // A joint command's setpoint is NaN where the controller aims at none.
+  std::vector<double> efforts;
+  for (const control::JointCommand &c : e.commands) efforts.push_back(c.effort);
+  if (!all_in_range(e.wrenches) || !all_in_range(e.joints) || !all_in_range(efforts) ||
+      !all_in_range(e.efforts))
+    r.fail("a number of the last exchange is out of range");
+}
+
 }  // namespace
 
 void save_checkpoint(const std::filesystem::path &file, const World &world,
@@ -150,8 +179,12 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   w.put(walls.x), w.put(walls.volume), w.put(walls.count);
   w.put(static_cast<std::uint64_t>(walls.sampled.size()));
   for (const auto &tiles : walls.sampled) w.put(tiles);
-  w.begin(kRigidInputs);
-  w.put(position.rigid_inputs.entries());
+  w.begin(kRigid);
+  w.put(world.rigid ? world.rigid->save_state() : std::vector<double>{});
+  // The last exchange but its link states, which the next step reads afresh (and whose
+  // Eigen::Isometry3d is padded differently with and without -march=native).
+  const coupling::Exchange &e = world.exchange;
+  w.put(e.wrenches), w.put(e.joints), w.put(e.commands), w.put(e.efforts);
   w.begin(kRunPosition);
   w.put(position.frames), w.put(position.impulse_sums), w.put(position.interval);
   const std::string bytes = w.finish();
@@ -212,9 +245,12 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   r.get(walls.x), r.get(walls.volume), r.get(walls.count);
   walls.sampled.resize(r.get_count(sizeof(std::uint64_t)));  // each list starts with its count
   for (auto &tiles : walls.sampled) r.get(tiles);
-  std::vector<double> rigid_inputs;
-  r.begin(kRigidInputs);
-  r.get(rigid_inputs);
+  std::vector<double> rigid_state;
+  coupling::Exchange exchange;
+  r.begin(kRigid);
+  r.get(rigid_state);
+  r.get(exchange.wrenches), r.get(exchange.joints), r.get(exchange.commands);
+  r.get(exchange.efforts);
   RunPosition position;
   r.begin(kRunPosition);
   position.frames = r.get<int>();
@@ -222,30 +258,19 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   position.interval = r.get<double>();
   r.check_consumed();
   if (position.impulse_sums.size() != world.config.links.size()) r.fail("link count differs");
-  if (!world.rigid && !rigid_inputs.empty()) r.fail("rigid-body inputs for a world without links");
-  // They are replayed into DART, which asserts on the non-finite poses that absurd inputs give:
-  // each exchange's time step no longer than the fluid's longest (float), its forces and
-  // torques (N, N m) within far more than a fluid exerts.
-  const std::size_t stride = 1 + 6 * world.config.links.size();
-  const double max_dt = world.config.parameters.number(sph::kMaxTimeStep) * (1.0 + 1e-6);
-  constexpr double kMaxWrench = 1e12;
-  for (std::size_t k = 0; k < rigid_inputs.size(); ++k) {
-    const double x = rigid_inputs[k];
-    if (k % stride == 0 ? !(x > 0.0 && x <= max_dt) : !(std::abs(x) <= kMaxWrench))
-      r.fail(fmt::format("rigid-body input {} of exchange {} is out of range: {}", k % stride,
-                         k / stride, x));
-  }
+  check_rigid(r, world, rigid_state, exchange);
   try {
     world.boundary.restore_walls(std::move(walls));
-    position.rigid_inputs = coupling::RigidLog(world.config.links.size(), std::move(rigid_inputs));
+    if (world.rigid) world.rigid->restore_state(rigid_state);
   } catch (const std::invalid_argument &e) {
     r.fail(e.what());
   }
   world.fluid.restore(std::move(particles), clock);
   const std::vector<sph::Stage *> stages = world.fluid.stages();
   for (std::size_t k = 0; k < stages.size(); ++k) stages[k]->state() = std::move(stage_states[k]);
-  if (world.rigid)
-    position.rigid_inputs.replay({world.rigid.get(), &world.controllers}, world.exchange);
+  exchange.boundary_seconds = world.exchange.boundary_seconds;
+  exchange.rigid_seconds = world.exchange.rigid_seconds;
+  world.exchange = std::move(exchange);
   return position;
 }
 

@@ -1,7 +1,7 @@
 // Checkpoints: the complete state of a run (fluid particles and clock, the state each stage of
 // the step carries (a solver's warm starts), the walls' sampled plane
-// tiles, the rigid world's inputs since t = 0 to replay it and its controllers with, the frame
-// counter and the bodies.csv averages in progress) in one binary file, so that a resumed run
+// tiles, the rigid engine's state and the last exchange, the frame counter and the bodies.csv
+// averages in progress) in one binary file, so that a resumed run
 // writes the same bytes as the run it continues. The file carries a hash of the world file it
 // belongs to and a checksum of its contents; a checkpoint of another world, or a damaged one, is
 // refused.
@@ -13,7 +13,6 @@
 // refused by name instead of misread.
 #pragma once
 
-#include "hydrolink/coupling/rigid_log.hpp"
 #include "hydrolink/driver/build.hpp"
 #include "hydrolink/rigid/link_state.hpp"
 
@@ -28,14 +27,13 @@ struct RunPosition {
   // bodies.csv: per link, wrench * dt summed since the last frame (N s, N m s)
   std::vector<rigid::Wrench> impulse_sums;
   double interval = 0.0;               // ... over this much simulated time
-  coupling::RigidLog rigid_inputs;     // every exchange's rigid inputs so far
 };
 
 void save_checkpoint(const std::filesystem::path &file, const World &world,
                      const RunPosition &position);
 
-// Restores `world` (built from the same world file, not yet stepped; its rigid world is
-// replayed up to the checkpoint) and returns the run position. Throws
+// Restores `world` (built from the same world file, not yet stepped) and returns the run
+// position. Throws
 // InputError naming the file when it is not a checkpoint of this world or is damaged.
 RunPosition load_checkpoint(const std::filesystem::path &file, World &world);
 

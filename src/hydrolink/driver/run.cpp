@@ -123,9 +123,6 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     frames->write(*snapshot_now(), totals.frames);
     totals.output_time += seconds_since(start);
   };
-  // For checkpoints (periodic or on interrupt): a resumed run goes on recording where its
-  // checkpoint stopped.
-  coupling::RigidLog rigid_inputs(world.config.links.size());
   if (options.resume.empty()) {
     write_frame();
     ++totals.frames;
@@ -133,7 +130,6 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     RunPosition position = load_checkpoint(options.resume, world);
     totals.frames = position.frames;
     if (frames) frames->restore(std::move(position.impulse_sums), position.interval);
-    rigid_inputs = std::move(position.rigid_inputs);
   }
   // Checkpoint k is taken after the first step that reaches k * checkpoint_every.
   const double every = options.checkpoint_every;
@@ -145,7 +141,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     RunPosition position{
         totals.frames,
         frames ? frames->impulse_sums() : std::vector<rigid::Wrench>(world.config.links.size()),
-        frames ? frames->interval() : 0.0, rigid_inputs};
+        frames ? frames->interval() : 0.0};
     save_checkpoint(options.out / "checkpoints" / name, world, position);
   };
   auto write_checkpoint = [&] {
@@ -174,7 +170,6 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       totals.check_time += seconds_since(check_start);
       totals.wall_time += seconds_since(start);
       if (frames) frames->add_exchange(world.exchange.wrenches, s.dt);
-      if (world.rigid) rigid_inputs.record(s.dt, world.exchange.wrenches);
       ++totals.steps;
       ++totals.limited_by[static_cast<std::size_t>(s.limited_by)];
       totals.density_unconverged += !s.density_converged;

@@ -21,6 +21,12 @@ class RigidWorld {
                     std::span<const double> efforts) = 0;
   virtual double max_step() const = 0;  // SDF <physics><max_step_size>
   virtual double time() const = 0;
+
+  // The engine's whole state as numbers, for checkpoints: a world built from the same config
+  // and given restore_state(save_state()) steps on bit for bit as this one does.
+  virtual std::vector<double> save_state() const = 0;
+  // Throws std::invalid_argument when `state` does not fit this world.
+  virtual void restore_state(std::span<const double> state) = 0;
 };
 
 }  // namespace hydrolink::rigid

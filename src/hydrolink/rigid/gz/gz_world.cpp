@@ -16,6 +16,7 @@
 #include <ignition/physics/Link.hh>
 #include <ignition/physics/RequestEngine.hh>
 #include <ignition/physics/config.hh>
+#include <ignition/physics/dartsim/World.hh>
 #include <ignition/physics/mesh/MeshShape.hh>
 #include <ignition/physics/sdf/ConstructWorld.hh>
 #include <ignition/plugin/Loader.hh>
@@ -24,6 +25,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace hydrolink::rigid {
 namespace {
@@ -34,7 +36,8 @@ using Features =
     gzp::FeatureList<gzp::sdf::ConstructSdfWorld, gzp::ForwardStep, gzp::GetModelFromWorld,
                      gzp::GetLinkFromModel, gzp::GetJointFromModel, gzp::LinkFrameSemantics,
                      gzp::AddLinkExternalForceTorque, gzp::GetBasicJointState,
-                     gzp::SetBasicJointState, gzp::mesh::AttachMeshShapeFeature>;
+                     gzp::SetBasicJointState, gzp::mesh::AttachMeshShapeFeature,
+                     gzp::dartsim::RetrieveWorld>;
 using Engine = gzp::Engine3dPtr<Features>;
 using World = gzp::World3dPtr<Features>;
 using Link = gzp::Link3dPtr<Features>;
@@ -105,6 +108,43 @@ class GzWorld final : public RigidWorld {
   double max_step() const override { return step_; }
   double time() const override { return time_; }
 
+  // DART's state between steps: every skeleton's generalised positions and velocities (the
+  // accelerations, forces and commands a step leaves are cleared or recomputed by the next),
+  // and the clocks. Positions are DART's own coordinates, so they go back without the round
+  // trip through poses that gz-physics's setters would take. Read and set one number at a
+  // time: an Eigen::VectorXd allocated in libdart must not be freed here, where -march=native
+  // gives Eigen another allocator alignment.
+  std::vector<double> save_state() const override {
+    const dart::simulation::WorldPtr dart = world_->GetDartsimWorld();
+    std::vector<double> out{time_, dart->getTime()};
+    for (std::size_t k = 0; k < dart->getNumSkeletons(); ++k) {
+      const dart::dynamics::SkeletonPtr skeleton = dart->getSkeleton(k);
+      for (std::size_t i = 0; i < skeleton->getNumDofs(); ++i)
+        out.insert(out.end(), {skeleton->getPosition(i), skeleton->getVelocity(i)});
+    }
+    return out;
+  }
+
+  void restore_state(std::span<const double> state) override {
+    const dart::simulation::WorldPtr dart = world_->GetDartsimWorld();
+    std::size_t size = 2;
+    for (std::size_t k = 0; k < dart->getNumSkeletons(); ++k)
+      size += 2 * dart->getSkeleton(k)->getNumDofs();
+    if (state.size() != size)
+      throw std::invalid_argument(fmt::format(
+          "the rigid-body state has {} numbers where this world has {}", state.size(), size));
+    time_ = state[0];
+    dart->setTime(state[1]);
+    const double *next = state.data() + 2;
+    for (std::size_t k = 0; k < dart->getNumSkeletons(); ++k) {
+      const dart::dynamics::SkeletonPtr skeleton = dart->getSkeleton(k);
+      for (std::size_t i = 0; i < skeleton->getNumDofs(); ++i, next += 2) {
+        skeleton->setPosition(i, next[0]);
+        skeleton->setVelocity(i, next[1]);
+      }
+    }
+  }
+
  private:
   void load_engine(const std::string &file) {
     const std::string path = std::string(IGNITION_PHYSICS_ENGINE_INSTALL_DIR) + "/" + kPluginFile;
@@ -115,8 +155,7 @@ class GzWorld final : public RigidWorld {
                       file, kPluginName, path));
     engine_ = gzp::RequestEngine3d<Features>::From(loader_.Instantiate(kPluginName));
     if (!engine_)
-      throw InputError(
-          fmt::format("{}: the dartsim plugin lacks a feature hydrolink needs", file));
+      throw InputError(fmt::format("{}: the dartsim plugin lacks a feature hydrolink needs", file));
   }
 
   void load_world(const scene::WorldConfig &config) {
@@ -136,7 +175,7 @@ class GzWorld final : public RigidWorld {
       Link link = model ? model->GetLink(l.name) : nullptr;
       if (!link)
         throw InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
-                                            l.location, l.name, l.model));
+                                     l.location, l.name, l.model));
       links_.push_back(link);
       com_.push_back(l.center_of_mass);
       for (const scene::Collision &c : l.collisions) attach_mesh(link, c, c.pose);
@@ -146,7 +185,7 @@ class GzWorld final : public RigidWorld {
       Joint joint = model && j.dofs == 1 ? model->GetJoint(j.name) : nullptr;
       if (j.dofs == 1 && !joint)
         throw InputError(fmt::format("{}: dartsim did not build joint '{}' of model '{}'",
-                                            j.location, j.name, j.model));
+                                     j.location, j.name, j.model));
       joints_.push_back(joint);
     }
     for (const scene::Collision &c : config.static_collisions) {
@@ -155,7 +194,7 @@ class GzWorld final : public RigidWorld {
       Link link = model ? model->GetLink(c.link) : nullptr;
       if (!link)
         throw InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
-                                            c.location, c.link, c.model));
+                                     c.location, c.link, c.model));
       attach_mesh(link, c, link->FrameDataRelativeToWorld().pose.inverse() * c.pose);
     }
   }
@@ -166,8 +205,7 @@ class GzWorld final : public RigidWorld {
     if (!mesh) return;
     meshes_.push_back(with_normals(scene::load_common_mesh(mesh->file)));
     if (!link->AttachMeshShape(c.name, *meshes_.back(), pose, mesh->scale))
-      throw InputError(
-          fmt::format("{}: dartsim could not attach mesh {}", c.location, mesh->file));
+      throw InputError(fmt::format("{}: dartsim could not attach mesh {}", c.location, mesh->file));
   }
 
   double step_;
