@@ -1,11 +1,16 @@
 #include "hydrolink/sph/density.hpp"
 
+#include "hydrolink/sph/mass_ratio.hpp"
+
 #include <algorithm>
 #include <limits>
 
 namespace hydrolink::sph {
 
-void compute_density(StepContext &ctx) {
+namespace {
+
+template <class MassRatio>
+void compute_density(StepContext &ctx, MassRatio ratio) {
   FluidParticles &p = ctx.particles;
   Workspace &w = ctx.work;
   const auto n = static_cast<std::int64_t>(p.size());
@@ -18,7 +23,7 @@ void compute_density(StepContext &ctx) {
     const Vec3f xi = p.x[i];
     float rho = p.mass[i] * w0;
     const auto fluid = ctx.neighbors.fluid.of(i);
-    for (const FluidPair &q : fluid) rho += q.mass_kernel;
+    for (const FluidPair &q : fluid) rho += ratio(i, q.j) * q.mass_kernel;
     float boundary_volume = 0.0f;
     Vec3f boundary_gradient = Vec3f::Zero();
     float boundary_flux = 0.0f;
@@ -35,6 +40,12 @@ void compute_density(StepContext &ctx) {
     w.neighbour_count[i] = static_cast<std::uint16_t>(std::min<std::size_t>(
         fluid.size() + boundary.size(), std::numeric_limits<std::uint16_t>::max()));
   }
+}
+
+}  // namespace
+
+void compute_density(StepContext &ctx) {
+  with_mass_ratios(ctx, [&](auto ratio) { compute_density(ctx, ratio); });
 }
 
 }  // namespace hydrolink::sph

@@ -1,6 +1,7 @@
 #include "hydrolink/sph/simulation.hpp"
 
 #include "hydrolink/sph/density.hpp"
+#include "hydrolink/sph/mass_ratio.hpp"
 #include "hydrolink/sph/solvers/registry.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
@@ -12,6 +13,7 @@ Simulation::Simulation(FluidModel model, FluidParticles particles)
       solver_(pressure_solver(model_.solver).make(model_, particles_)),
       forces_(make_forces(model_, particles_)),
       grid_(model_.support()),
+      equal_masses_(all_equal(particles_.mass)),
       dt_(model_.max_time_step) {
   slot_.neighbours = profile_.add("neighbours");
   slot_.density = profile_.add("density");
@@ -27,6 +29,7 @@ Simulation::Simulation(FluidModel model, FluidParticles particles)
 
 void Simulation::restore(FluidParticles particles, const Clock &clock) {
   particles_ = std::move(particles);
+  equal_masses_ = all_equal(particles_.mass);
   time_ = clock.time;
   dt_ = clock.dt;
   steps_ = clock.steps;
@@ -71,7 +74,8 @@ void Simulation::advect(const StepContext &ctx) {
 
 const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
   stats_ = {};
-  StepContext ctx{model_, particles_, neighbors_, boundary, work_, stats_, dt_, 0.0f};
+  StepContext ctx{model_, particles_, neighbors_, boundary,
+                  work_,  stats_,     dt_,        0.0f,     equal_masses_};
   Profile &t = profile_;
   t.time(slot_.neighbours, [&] { sort_and_find_neighbors(boundary); });
   t.time(slot_.density, [&] { compute_density(ctx); });

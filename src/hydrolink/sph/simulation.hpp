@@ -85,6 +85,7 @@ class Simulation {
     std::size_t time_step, predict, density_solve, boundary_reactions, advect;
   } slot_;
   double time_ = 0.0;
+  bool equal_masses_;  // of the particles: the fast path of mass_ratio.hpp
   float dt_;
   std::size_t steps_ = 0;
 };

@@ -45,6 +45,7 @@ struct StepContext {
   StepStats &stats;
   float previous_dt;  // the last step's: what the stages before the time step stage use
   float dt;           // this step's, set by the time step stage (0 before it)
+  bool equal_masses;  // every particle has the same mass (see mass_ratio.hpp)
 };
 
 }  // namespace hydrolink::sph

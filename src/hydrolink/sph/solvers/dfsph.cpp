@@ -15,11 +15,11 @@ Dfsph::Dfsph(const FluidModel &model, const FluidParticles &)
           static_cast<float>(model.parameters.number(kMaxDivergenceError) / 100.0)) {}
 
 void Dfsph::correct_divergence(StepContext &ctx) {
-  compute_diagonal(ctx, [](std::int64_t, std::uint32_t) { return 1.0f; });  // alpha_i
+  compute_diagonal(ctx);  // alpha_i
   const float dt = ctx.previous_dt;
-  auto residual = [&](std::int64_t i) {
+  auto residual = [&](std::int64_t i, auto ratio) {
     if (ctx.work.neighbour_count[i] < kMinNeighboursForDivergence) return 0.0f;
-    return density_rate(ctx, i) * dt;  // density change over one step
+    return density_rate(ctx, i, ratio) * dt;  // density change over one step
   };
   const Result r = iterate(
       ctx, {state(kWarmDivergence, ctx.particles.size()), 1.0f, 1, max_divergence_error_, dt},
@@ -32,8 +32,8 @@ void Dfsph::correct_divergence(StepContext &ctx) {
 void Dfsph::correct_density(StepContext &ctx) {
   FluidParticles &p = ctx.particles;
   const float dt = ctx.dt;
-  auto residual = [&](std::int64_t i) {
-    return p.density[i] + dt * density_rate(ctx, i) - p.rest_density[i];
+  auto residual = [&](std::int64_t i, auto ratio) {
+    return p.density[i] + dt * density_rate(ctx, i, ratio) - p.rest_density[i];
   };
   std::vector<float> &density = state(kWarmDensity, p.size());
   const Result r = iterate(ctx, {density, 1.0f, 2, max_density_error_, dt}, residual);

@@ -21,17 +21,14 @@ Iisph::Iisph(const FluidModel &model, const FluidParticles &)
 
 void Iisph::correct_density(StepContext &ctx) {
   FluidParticles &p = ctx.particles;
-  // The inverse diagonal -dt^2 / a_ii, with m_i sum_j m_j |grad W_ij|^2 written as
-  // sum_j (m_i / m_j) |m_j grad W_ij|^2.
-  compute_diagonal(ctx, [&](std::int64_t i, std::uint32_t j) { return p.mass[i] / p.mass[j]; });
+  compute_diagonal(ctx);  // -dt^2 / a_ii
   const float dt = ctx.dt;
-  auto residual = [&](std::int64_t i) {
-    return p.density[i] + dt * density_rate(ctx, i) - p.rest_density[i];
+  auto residual = [&](std::int64_t i, auto ratio) {
+    return p.density[i] + dt * density_rate(ctx, i, ratio) - p.rest_density[i];
   };
   std::vector<float> &beta = state(kStiffness, p.size());
-  const Result r =
-      iterate(ctx, {beta, kInitialPressureFraction, kMinIterations, max_density_error_, dt},
-              residual);
+  const Result r = iterate(
+      ctx, {beta, kInitialPressureFraction, kMinIterations, max_density_error_, dt}, residual);
   ctx.stats.density_iterations = r.iterations;
   ctx.stats.density_error = r.error;
   ctx.stats.density_converged = r.converged;

@@ -13,6 +13,7 @@
 // start re-applies old collision impulses and the dam break blows up.)
 #pragma once
 
+#include "hydrolink/sph/mass_ratio.hpp"
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 
 #include <algorithm>
@@ -50,46 +51,59 @@ class JacobiSolver : public PressureSolver {
       : PressureSolver(state_arrays),
         max_iterations_(static_cast<int>(model.parameters.number(kMaxIterations))) {}
 
-  // diagonal_i = 1 / (|sum_j m_j grad W_ij + rho0_i sum_b V_b grad W_ib|^2
-  //                   + sum_j weight(i, j) |m_j grad W_ij|^2),
-  // 0 for a particle without neighbours (it cannot be corrected).
-  template <class PairWeight>
-  void compute_diagonal(StepContext &ctx, PairWeight &&weight);
-  // diagonal_ must hold the inverse diagonal; residual(i) is the particle's density error.
+  // The inverse diagonal of the system in the equations of mass_ratio.hpp (r_ij = m_i / m_j):
+  //   diagonal_i = 1 / (|sum_j r_ij m_j grad W_ij + rho0_i sum_b V_b grad W_ib|^2
+  //                     + sum_j r_ij^3 |m_j grad W_ij|^2),
+  // 0 for a particle without neighbours (it cannot be corrected). With one mass this is DFSPH's
+  // alpha_i and IISPH's -dt^2 / a_ii alike.
+  void compute_diagonal(StepContext &ctx);
+  // diagonal_ must hold the inverse diagonal; residual(i, ratio) is the particle's density
+  // error, with ratio the r_ij of mass_ratio.hpp for density_rate.
   template <class Residual>
   Result iterate(StepContext &ctx, const Solve &solve, Residual &&residual);
 
   std::vector<float> diagonal_;
 
  private:
+  template <class Residual, class MassRatio>
+  Result iterate(StepContext &ctx, const Solve &solve, Residual &residual, MassRatio ratio);
+
   static constexpr float kRelaxation = 0.5f;
   int max_iterations_;
   std::vector<float> residual_, increment_;
 };
 
-template <class PairWeight>
-void JacobiSolver::compute_diagonal(StepContext &ctx, PairWeight &&weight) {
+inline void JacobiSolver::compute_diagonal(StepContext &ctx) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
   diagonal_.resize(n);
+  with_mass_ratios(ctx, [&](auto ratio) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i];
-    Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
-    float sum_squares = 0.0f;
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
-      const Vec3f g = q.mass_grad_factor * (xi - p.x[q.j]);
-      sum += g;
-      sum_squares += weight(i, q.j) * g.squaredNorm();
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Vec3f xi = p.x[i];
+      Vec3f sum = p.rest_density[i] * ctx.work.boundary_gradient[i];
+      float sum_squares = 0.0f;
+      for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+        const float r = ratio(i, q.j);
+        const Vec3f g = q.mass_grad_factor * (xi - p.x[q.j]);
+        sum += r * g;
+        sum_squares += r * r * r * g.squaredNorm();
+      }
+      const float denominator = sum.squaredNorm() + sum_squares;
+      diagonal_[i] = denominator > 1e-12f * p.rest_density[i] ? 1.0f / denominator : 0.0f;
     }
-    const float denominator = sum.squaredNorm() + sum_squares;
-    diagonal_[i] = denominator > 1e-12f * p.rest_density[i] ? 1.0f / denominator : 0.0f;
-  }
+  });
 }
 
 template <class Residual>
 JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
                                            Residual &&residual) {
+  return with_mass_ratios(ctx, [&](auto ratio) { return iterate(ctx, solve, residual, ratio); });
+}
+
+template <class Residual, class MassRatio>
+JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve, Residual &residual,
+                                           MassRatio ratio) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
   std::vector<float> &total = solve.total;
@@ -99,16 +113,17 @@ JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
   // iterations would take back (the spray of a still tank).
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i)
-    total[i] = ctx.work.neighbour_count[i] < kMinNeighboursForDivergence && !(residual(i) > 0.0f)
-                   ? 0.0f
-                   : solve.warm_start * total[i];
+    total[i] =
+        ctx.work.neighbour_count[i] < kMinNeighboursForDivergence && !(residual(i, ratio) > 0.0f)
+            ? 0.0f
+            : solve.warm_start * total[i];
   apply_stiffness(ctx, total, solve.dt);
   residual_.resize(n);
   increment_.resize(n);
   Result r;
   for (;; ++r.iterations) {
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) residual_[i] = residual(i);
+    for (std::int64_t i = 0; i < n; ++i) residual_[i] = residual(i, ratio);
     r.error = mean_compression(p, residual_);
     if (r.iterations >= solve.min_iterations && r.error <= solve.tolerance) break;
     if (r.iterations >= max_iterations_) {
@@ -117,8 +132,7 @@ JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
     }
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      increment_[i] =
-          std::max(kRelaxation * residual_[i] * to_stiffness * diagonal_[i], -total[i]);
+      increment_[i] = std::max(kRelaxation * residual_[i] * to_stiffness * diagonal_[i], -total[i]);
       total[i] += increment_[i];
     }
     apply_stiffness(ctx, increment_, solve.dt);
@@ -126,14 +140,16 @@ JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
   return r;
 }
 
-// Drho_i/Dt = sum_j m_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
-inline float density_rate(const StepContext &ctx, std::int64_t i) {
+// Drho_i/Dt = m_i sum_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
+// (mass_ratio.hpp)
+template <class MassRatio>
+float density_rate(const StepContext &ctx, std::int64_t i, MassRatio ratio) {
   const FluidParticles &p = ctx.particles;
   const Vec3f xi = p.x[i], vi = p.v[i];
   float rate =
       p.rest_density[i] * (vi.dot(ctx.work.boundary_gradient[i]) - ctx.work.boundary_flux[i]);
   for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-    rate += q.mass_grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
+    rate += ratio(i, q.j) * q.mass_grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
   return rate;
 }
 

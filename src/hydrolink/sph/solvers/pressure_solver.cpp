@@ -1,5 +1,6 @@
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 
+#include "hydrolink/sph/mass_ratio.hpp"
 #include "hydrolink/sph/parallel.hpp"
 
 #include <algorithm>
@@ -14,16 +15,21 @@ void PressureSolver::solve_divergence(StepContext &ctx) {
 void PressureSolver::apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
+  // a_i = -sum_j (r_ij beta_i + beta_j / r_ij) m_j grad W_ij - rho0_i beta_i sum_b V_b grad W_ib
+  with_mass_ratios(ctx, [&](auto ratio) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i];
-    const float bi = beta[i];
-    Vec3f s = (p.rest_density[i] * bi) * ctx.work.boundary_gradient[i];
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-      s += ((bi + beta[q.j]) * q.mass_grad_factor) * (xi - p.x[q.j]);
-    p.v[i] -= dt * s;
-    impulse_[i] += dt * bi;
-  }
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Vec3f xi = p.x[i];
+      const float bi = beta[i];
+      Vec3f s = (p.rest_density[i] * bi) * ctx.work.boundary_gradient[i];
+      for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+        const float r = ratio(i, q.j);
+        s += ((r * bi + beta[q.j] / r) * q.mass_grad_factor) * (xi - p.x[q.j]);
+      }
+      p.v[i] -= dt * s;
+      impulse_[i] += dt * bi;
+    }
+  });
 }
 
 void PressureSolver::add_boundary_reaction(const StepContext &ctx,
