@@ -21,6 +21,8 @@ struct TankSpec {
   double depth = 0.08;  // of the water block
   double radius = 0.005;
   double rigid_step = 0.001;
+  // The <fluid> elements; empty: one block of water of `depth` over the floor.
+  std::string fluids;
 };
 
 // A model of one link named `link` with a single collision shape and the mass and inertia of
@@ -78,13 +80,17 @@ inline std::string tank_world(const TankSpec &t, const std::string &models) {
       "    </link></model>\n{6}"
       "    <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
       "      <particle_radius>{7}</particle_radius>\n"
-      "      <fluid name=\"water\"><block><min>0 0 0</min><max>{8} {8} {9}</max></block></fluid>\n"
+      "      {8}\n"
       "    </plugin>\n  </world>\n</sdf>\n",
       t.rigid_step, wall("floor", s / 2, s / 2, -w / 2, s + 2 * w, s + 2 * w, w),
       wall("back", -w / 2, s / 2, h / 2, w, s + 2 * w, h),
       wall("front", s + w / 2, s / 2, h / 2, w, s + 2 * w, h),
       wall("left", s / 2, -w / 2, h / 2, s + 2 * w, w, h),
-      wall("right", s / 2, s + w / 2, h / 2, s + 2 * w, w, h), models, t.radius, s, t.depth);
+      wall("right", s / 2, s + w / 2, h / 2, s + 2 * w, w, h), models, t.radius,
+      !t.fluids.empty() ? t.fluids
+                        : fmt::format("<fluid name=\"water\"><block><min>0 0 0</min>"
+                                      "<max>{0} {0} {1}</max></block></fluid>",
+                                      s, t.depth));
 }
 
 // Writes `text` as NAME in a fresh temporary directory and loads it.

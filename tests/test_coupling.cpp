@@ -31,45 +31,53 @@ double fluid_mass(const driver::World &w) {
 }
 
 // A box dropped into the tank from above the water: walls and body push the fluid hard. For
-// every registered pressure solver, with every registered force on: each stage's boundary
+// every registered pressure solver, with every registered force on, in water and in two fluids
+// of different density and viscosity (whose pair forces must cancel too): each stage's boundary
 // reaction must balance what it gave the fluid.
 TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
-  const TankSpec tank;
-  for (const sph::PressureSolverEntry &solver : sph::pressure_solvers()) {
-    scene::WorldConfig config = testing::load_text_world(
-        testing::tank_world(
-            tank, testing::box_model("box", "0.1 0.1 0.12 0.3 0.2 0", {0.1, 0.1, 0.05}, 600.0)),
-        "newton");
-    config.parameters.set("solver", std::string(solver.name));
-    auto world = driver::build_world(config);
-    // A force added to the registry must be turned on here too (water's defaults turn on the
-    // ones there are).
-    ASSERT_EQ(world->fluid.forces().size(), sph::forces().size());
-    const double mass = fluid_mass(*world);
-    Eigen::Vector3d before = fluid_momentum(*world);
-    double worst = 0.0, typical = 0.0;
-    long steps = 0;
-    testing::run_in_memory(*world, 0.4, [&](const driver::World &w, const sph::StepStats &s) {
-      const Eigen::Vector3d after = fluid_momentum(w);
-      Eigen::Vector3d expected = mass * s.dt * w.config.gravity;
-      double scale = expected.norm();
-      for (const sph::BoundaryImpulse &j : w.fluid.boundary_impulses()) {
-        expected -= j.linear;  // the owner's impulse, reversed
-        scale += j.linear.norm();
-      }
-      worst = std::max(worst, (after - before - expected).norm() / scale);
-      typical += scale;
-      ++steps;
-      before = after;
-    });
-    std::printf(
-        "  %s: %ld steps: largest |dP - M g dt - sum J| / (|M g dt| + sum |J|) = %.2e; mean "
-        "impulse scale %.3e N s\n",
-        std::string(solver.name).c_str(), steps, worst, typical / steps);
-    // Every velocity change is a float sum of ~50 terms per particle over a few thousand
-    // particles: round-off of order 1e-6 of the impulses exchanged, far below any physical
-    // effect.
-    EXPECT_LT(worst, 1e-4) << solver.name;
+  TankSpec two_fluids;
+  two_fluids.fluids =
+      "<fluid name=\"oil\"><density>800</density><viscosity>1e-4</viscosity>"
+      "<block><min>0 0 0</min><max>0.2 0.1 0.08</max></block></fluid>"
+      "<fluid name=\"water\"><block><min>0 0.1 0</min><max>0.2 0.2 0.08</max></block></fluid>";
+  for (const TankSpec &tank : {TankSpec{}, two_fluids}) {
+    for (const sph::PressureSolverEntry &solver : sph::pressure_solvers()) {
+      scene::WorldConfig config = testing::load_text_world(
+          testing::tank_world(
+              tank, testing::box_model("box", "0.1 0.1 0.12 0.3 0.2 0", {0.1, 0.1, 0.05}, 600.0)),
+          "newton");
+      config.parameters.set("solver", std::string(solver.name));
+      auto world = driver::build_world(config);
+      // A force added to the registry must be turned on here too (water's defaults turn on the
+      // ones there are).
+      ASSERT_EQ(world->fluid.forces().size(), sph::forces().size());
+      const double mass = fluid_mass(*world);
+      Eigen::Vector3d before = fluid_momentum(*world);
+      double worst = 0.0, typical = 0.0;
+      long steps = 0;
+      testing::run_in_memory(*world, 0.4, [&](const driver::World &w, const sph::StepStats &s) {
+        const Eigen::Vector3d after = fluid_momentum(w);
+        Eigen::Vector3d expected = mass * s.dt * w.config.gravity;
+        double scale = expected.norm();
+        for (const sph::BoundaryImpulse &j : w.fluid.boundary_impulses()) {
+          expected -= j.linear;  // the owner's impulse, reversed
+          scale += j.linear.norm();
+        }
+        worst = std::max(worst, (after - before - expected).norm() / scale);
+        typical += scale;
+        ++steps;
+        before = after;
+      });
+      std::printf(
+          "  %s, %s: %ld steps: largest |dP - M g dt - sum J| / (|M g dt| + sum |J|) = %.2e; mean "
+          "impulse scale %.3e N s\n",
+          tank.fluids.empty() ? "water" : "oil beside water", std::string(solver.name).c_str(),
+          steps, worst, typical / steps);
+      // Every velocity change is a float sum of ~50 terms per particle over a few thousand
+      // particles: round-off of order 1e-6 of the impulses exchanged, far below any physical
+      // effect.
+      EXPECT_LT(worst, 1e-4) << solver.name;
+    }
   }
 }
 
