@@ -20,6 +20,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 namespace {
@@ -48,8 +49,27 @@ const CLI::Validator kPositive(
     },
     "POSITIVE");
 
+// The world of `file`, with --max-particles (when given) in place of its <max_particles>.
+hydrolink::scene::WorldConfig load(const std::string &file, std::optional<int> max_particles) {
+  hydrolink::scene::WorldConfig config = hydrolink::scene::load_world(file);
+  if (max_particles) {
+    config.max_particles = *max_particles;
+    config.max_particles_location = "--max-particles";
+  }
+  return config;
+}
+
+void add_max_particles(CLI::App *command, std::optional<int> &max_particles) {
+  command
+      ->add_option("--max-particles", max_particles,
+                   "Most fluid particles the world may hold (default: the world's "
+                   "<max_particles>, else 10000000)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+}
+
 struct RunArgs {
   std::string world;
+  std::optional<int> max_particles;
   std::optional<double> until;
   std::string out = "out";
   int threads = 0;
@@ -65,7 +85,7 @@ int run_command(const RunArgs &args) {
   const std::filesystem::path out(args.out);
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
     throw InputError(fmt::format("--out {}: exists and is not a directory", args.out));
-  const scene::WorldConfig config = scene::load_world(args.world);
+  const scene::WorldConfig config = load(args.world, args.max_particles);
   auto world = driver::build_world(config);
   for (const std::string &w : config.warnings) fmt::print(stderr, "warning: {}\n", w);
   driver::RunOptions options;
@@ -119,11 +139,14 @@ int main(int argc, char **argv) {
       ->check(kPositive);
   run_cmd->add_option("--resume", run.resume,
                       "Continue from a checkpoint of WORLD (frames continue its numbering)");
+  add_max_particles(run_cmd, run.max_particles);
 
   std::string info_world;
   CLI::App *info_cmd =
       app.add_subcommand("info", "Describe a world: particles, parameters, boundaries");
   info_cmd->add_option("world", info_world, "SDF world file")->required();
+  std::optional<int> info_max_particles;
+  add_max_particles(info_cmd, info_max_particles);
 
   CLI::App *parameters_cmd = app.add_subcommand(
       "parameters", "Print the parameter tables of every solver and force (Markdown)");
@@ -141,7 +164,7 @@ int main(int argc, char **argv) {
       app::print_parameter_tables(std::cout);
       return 0;
     }
-    auto world = driver::build_world(scene::load_world(info_world));
+    auto world = driver::build_world(load(info_world, info_max_particles));
     app::print_info(std::cout, *world);
     return 0;
   } catch (const hydrolink::InputError &e) {

@@ -32,7 +32,8 @@ struct World {
 // Boundary particles are this many fluid particle diameters apart.
 inline constexpr double kBoundarySpacing = 0.8;
 
-// Throws InputError when the configuration cannot be run (e.g. no fluid particle left).
+// Throws InputError when the configuration cannot be run: no fluid particle left, or more than
+// config.max_particles or the machine's memory would take (checked before any is made).
 std::unique_ptr<World> build_world(const scene::WorldConfig &config);
 
 }  // namespace hydrolink::driver

@@ -542,7 +542,7 @@ void warn_unused(const PluginElement &plugin, WorldConfig &config) {
 void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   const std::vector<Parameter> parameters = sph::plugin_parameters();
   std::vector<std::string_view> single = names_of(parameters);
-  single.insert(single.end(), {"end_time", "output", "transport"});
+  single.insert(single.end(), {"end_time", "max_particles", "output", "transport"});
   const std::string_view repeatable[] = {"fluid"};
   plugin.expect_children(single, repeatable);
   config.plugin_location = plugin.where();
@@ -559,6 +559,11 @@ void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   }
   warn_unused(plugin, config);
   read_number(plugin, "end_time", config.end_time, kPositive);
+  if (const auto e = plugin.child("max_particles")) {
+    config.max_particles = e->to_int();
+    if (config.max_particles < 1) e->fail("must be at least 1, got " + e->text());
+    config.max_particles_location = e->where();
+  }
   read_fluids(plugin, config);
   if (const auto output = plugin.child("output")) {
     output->expect_attributes({});
