@@ -69,6 +69,15 @@ inline std::string box_collision(const char *name, double x, double y, double z,
       name, x, y, z, sx, sy, sz);
 }
 
+// An open box tank over [0, lx] x [0, ly]: a floor and four walls `h` high, all `w` thick.
+inline std::string open_tank_walls(double lx, double ly, double h, double w) {
+  return box_collision("floor", lx / 2, ly / 2, -w / 2, lx + 2 * w, ly + 2 * w, w) +
+         box_collision("x_min", -w / 2, ly / 2, h / 2, w, ly + 2 * w, h) +
+         box_collision("x_max", lx + w / 2, ly / 2, h / 2, w, ly + 2 * w, h) +
+         box_collision("y_min", lx / 2, -w / 2, h / 2, lx, w, h) +
+         box_collision("y_max", lx / 2, ly + w / 2, h / 2, lx, w, h);
+}
+
 inline std::string tank_world(const TankSpec &t, const std::string &models) {
   const double s = t.side, h = t.height, w = 0.05;
   const auto wall = box_collision;

@@ -37,11 +37,10 @@ double end_time(const std::string &solver) { return solver == "wcsph" ? 6.0 : 4.
 
 std::string inverted_layers(const std::string &solver) {
   const double w = 0.02, h = 2.0 * kLayer + 0.04;
-  const auto box = testing::box_collision;
   return fmt::format(
       "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"layers\">\n"
       "<gravity>0 0 -9.81</gravity>\n"
-      "<model name=\"tank\"><static>true</static><link name=\"walls\">\n{}{}{}{}{}"
+      "<model name=\"tank\"><static>true</static><link name=\"walls\">\n{}"
       "</link></model>\n"
       "<plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
       "<particle_radius>{}</particle_radius><solver>{}</solver>\n"
@@ -50,11 +49,7 @@ std::string inverted_layers(const std::string &solver) {
       "<fluid name=\"heavy\"><density>{}</density>"
       "<block><min>0 0 {}</min><max>{} {} {}</max></block></fluid>\n"
       "</plugin></world></sdf>\n",
-      box("floor", kSide / 2, kSide / 2, -w / 2, kSide + 2 * w, kSide + 2 * w, w),
-      box("back", -w / 2, kSide / 2, h / 2, w, kSide + 2 * w, h),
-      box("front", kSide + w / 2, kSide / 2, h / 2, w, kSide + 2 * w, h),
-      box("left", kSide / 2, -w / 2, h / 2, kSide, w, h),
-      box("right", kSide / 2, kSide + w / 2, h / 2, kSide, w, h), kRadius, solver, kLight, kSide,
+      testing::open_tank_walls(kSide, kSide, h, w), kRadius, solver, kLight, kSide,
       kSide, kLayer, kHeavy, kLayer, kSide, kSide, 2.0 * kLayer);
 }
 

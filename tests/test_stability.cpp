@@ -37,21 +37,16 @@ std::string name(const Case &c) {
 std::string still_tank(const Case &c) {
   const double d = 2.0 * c.radius, lx = c.nx * d, ly = c.ny * d, depth = c.nz * d;
   const double w = c.wall * 4.0 * c.radius, h = 1.5 * depth;
-  const auto box = testing::box_collision;
   return fmt::format(
       "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"still\">\n"
       "<gravity>0 0 -9.81</gravity>\n"
-      "<model name=\"tank\"><static>true</static><link name=\"walls\">\n{}{}{}{}{}"
+      "<model name=\"tank\"><static>true</static><link name=\"walls\">\n{}"
       "</link></model>\n"
       "<plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
       "<particle_radius>{}</particle_radius><solver>{}</solver>{}\n"
       "<fluid name=\"water\"><block><min>0 0 0</min><max>{} {} {}</max></block></fluid>\n"
       "</plugin></world></sdf>\n",
-      box("floor", lx / 2, ly / 2, -w / 2, lx + 2 * w, ly + 2 * w, w),
-      box("x_min", -w / 2, ly / 2, h / 2, w, ly + 2 * w, h),
-      box("x_max", lx + w / 2, ly / 2, h / 2, w, ly + 2 * w, h),
-      box("y_min", lx / 2, -w / 2, h / 2, lx, w, h),
-      box("y_max", lx / 2, ly + w / 2, h / 2, lx, w, h), c.radius,
+      testing::open_tank_walls(lx, ly, h, w), c.radius,
       c.solver,
       c.max_time_step > 0 ? fmt::format("<max_time_step>{}</max_time_step>", c.max_time_step)
                           : "",
