@@ -43,6 +43,7 @@ endif()
 add_library(hydrolink_core STATIC
   src/hydrolink/parameter.cpp
   src/hydrolink/scene/load_world.cpp
+  src/hydrolink/scene/particle_budget.cpp
   src/hydrolink/scene/sdf_element.cpp
   src/hydrolink/scene/mesh_file.cpp
   src/hydrolink/boundary/sampling.cpp

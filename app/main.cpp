@@ -49,16 +49,6 @@ const CLI::Validator kPositive(
     },
     "POSITIVE");
 
-// The world of `file`, with --max-particles (when given) in place of its <max_particles>.
-hydrolink::scene::WorldConfig load(const std::string &file, std::optional<int> max_particles) {
-  hydrolink::scene::WorldConfig config = hydrolink::scene::load_world(file);
-  if (max_particles) {
-    config.max_particles = *max_particles;
-    config.max_particles_location = "--max-particles";
-  }
-  return config;
-}
-
 void add_max_particles(CLI::App *command, std::optional<int> &max_particles) {
   command
       ->add_option("--max-particles", max_particles,
@@ -85,7 +75,7 @@ int run_command(const RunArgs &args) {
   const std::filesystem::path out(args.out);
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
     throw InputError(fmt::format("--out {}: exists and is not a directory", args.out));
-  const scene::WorldConfig config = load(args.world, args.max_particles);
+  const scene::WorldConfig config = scene::load_world(args.world, args.max_particles);
   auto world = driver::build_world(config);
   for (const std::string &w : config.warnings) fmt::print(stderr, "warning: {}\n", w);
   driver::RunOptions options;
@@ -164,7 +154,7 @@ int main(int argc, char **argv) {
       app::print_parameter_tables(std::cout);
       return 0;
     }
-    auto world = driver::build_world(load(info_world, info_max_particles));
+    auto world = driver::build_world(scene::load_world(info_world, info_max_particles));
     app::print_info(std::cout, *world);
     return 0;
   } catch (const hydrolink::InputError &e) {

@@ -698,7 +698,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
       }
     }
   }
-  EXPECT_EQ(count, 20);
+  EXPECT_EQ(count, 24);
   // And the list covers the folder.
   int files = 0;
   for (const auto &f : fs::directory_iterator(dir)) files += f.path().extension() == ".sdf";

@@ -2,65 +2,16 @@
 
 #include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/rigid/factory.hpp"
+#include "hydrolink/scene/particle_budget.hpp"
 #include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
-#include <unistd.h>
 
 namespace hydrolink::driver {
 namespace {
-
-// Peak memory per fluid particle, measured: dam_break_7k and dam_break_59k peak at 55 and 103 MB
-// (particles, neighbour lists, solver state, boundary), about 0.9 kB per fluid particle more.
-// The walls' boundary particles come on top; they scale with the walls' area, not the fluid's.
-constexpr double kBytesPerParticle = 1000.0;
-
-// Lattice points of a block on each axis (doubles: a mistyped block may hold more than an int
-// counts).
-Vec3 lattice_points(const scene::Block &b, double d) {
-  return ((b.max - b.min) / d + Vec3::Constant(1e-6)).array().floor();
-}
-
-// Bytes of memory the machine can still give (Linux: MemAvailable); 0 when unknown.
-double available_memory() {
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string line; std::getline(meminfo, line);) {
-    std::istringstream words(line);
-    std::string key;
-    double kb = 0.0;
-    if (words >> key >> kb && key == "MemAvailable:") return kb * 1024.0;
-  }
-  const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
-}
-
-// Refuses, before any particle is made, a world whose blocks hold more particles than
-// max_particles or than the machine's memory takes.
-void check_particle_budget(const scene::WorldConfig &config, double radius) {
-  double count = 0.0;
-  for (const scene::FluidPhase &fluid : config.fluids)
-    for (const scene::Block &b : fluid.blocks) count += lattice_points(b, 2.0 * radius).prod();
-  const double bytes = count * kBytesPerParticle;
-  const std::string holds = fmt::format(
-      "the fluid blocks hold {:.4g} particles at particle_radius {} m, about {:.3g} GB of memory",
-      count, radius, bytes / 1e9);
-  if (count > static_cast<double>(config.max_particles)) {
-    const bool given = !config.max_particles_location.empty();
-    throw InputError(fmt::format(
-        "{}: <max_particles>: {}, more than max_particles = {} (raise it with <max_particles> or "
-        "--max-particles)",
-        given ? config.max_particles_location : config.plugin_location, holds,
-        config.max_particles));
-  }
-  if (const double available = available_memory(); available > 0.0 && bytes > available)
-    throw InputError(fmt::format("{}: <plugin>: {}; this machine has {:.3g} GB available",
-                                 config.plugin_location, holds, available / 1e9));
-}
 
 // Fills each block with particles on a cubic lattice of spacing 2 r, the outer ones a radius
 // inside the block's faces. Masses make the lattice's SPH density exactly the rest density, so
@@ -74,7 +25,7 @@ sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::Any
     const scene::FluidPhase &fluid = config.fluids[phase];
     const auto mass = static_cast<float>(fluid.density() * volume);
     for (const scene::Block &b : fluid.blocks) {
-      const Eigen::Vector3i n = lattice_points(b, d).cast<int>();
+      const Eigen::Vector3i n = scene::lattice_points(b, d).cast<int>();
       for (int i = 0; i < n.x(); ++i)
         for (int j = 0; j < n.y(); ++j)
           for (int k = 0; k < n.z(); ++k) {
@@ -136,7 +87,6 @@ sph::Simulation make_simulation(const scene::WorldConfig &config, sph::FluidMode
 std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
   const double r = config.particle_radius();
-  check_particle_budget(config, r);
   sph::FluidParticles particles = fill_blocks(config, model.kernel, r);
   const std::size_t removed_by_walls = remove_overlaps(particles, config.static_collisions, r);
   const std::size_t removed_by_links = remove_overlaps(particles, link_collisions(config.links), r);

@@ -32,8 +32,7 @@ struct World {
 // Boundary particles are this many fluid particle diameters apart.
 inline constexpr double kBoundarySpacing = 0.8;
 
-// Throws InputError when the configuration cannot be run: no fluid particle left, or more than
-// config.max_particles or the machine's memory would take (checked before any is made).
+// Throws InputError when the configuration cannot be run (e.g. no fluid particle left).
 std::unique_ptr<World> build_world(const scene::WorldConfig &config);
 
 }  // namespace hydrolink::driver

@@ -2,6 +2,7 @@
 
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
+#include "hydrolink/scene/particle_budget.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 
 #include <sdf/Box.hh>
@@ -596,7 +597,7 @@ sdf::ParserConfig parser_config(const std::string &world_file) {
   return parser;
 }
 
-WorldConfig load_world(const std::string &path) {
+WorldConfig load_world(const std::string &path, std::optional<int> max_particles) {
   // Absolute first: sdformat resolves a bare "world.sdf" to its own spec file.
   const std::string file = fs::absolute(fs::path(path)).lexically_normal().string();
   std::error_code ec;
@@ -667,6 +668,11 @@ WorldConfig load_world(const std::string &path) {
                                     kPluginName + "\"> (its filename attribute may be anything)"));
   }
   read_plugin(PluginElement::from_plugin(plugin, file), config);
+  if (max_particles) {
+    config.max_particles = *max_particles;
+    config.max_particles_location = "--max-particles";
+  }
+  check_particle_budget(config);
 
   SceneReader scene(file, config);
   for (uint64_t m = 0; m < world.ModelCount(); ++m) {

@@ -5,14 +5,16 @@
 
 #include <sdf/ParserConfig.hh>
 
+#include <optional>
 #include <string>
 
 namespace hydrolink::scene {
 
 // Throws InputError naming file, line and element for anything malformed, missing or out of
-// range. Relative paths are made absolute first (sdformat would otherwise load its own spec
-// files for names like world.sdf).
-WorldConfig load_world(const std::string &path);
+// range, or for blocks holding more particles than <max_particles> (max_particles, when given,
+// in its place: the command line's) or the machine's memory takes. Relative paths are made
+// absolute first (sdformat would otherwise load its own spec files for names like world.sdf).
+WorldConfig load_world(const std::string &path, std::optional<int> max_particles = {});
 
 // How hydrolink parses a world file (absolute path), for every reader of it: unknown elements
 // are errors, and an <include><uri> that is a relative path sdformat cannot find from the

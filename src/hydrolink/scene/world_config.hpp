@@ -131,8 +131,8 @@ struct WorldConfig {
   std::string name;  // world name
   Vec3 gravity{0, 0, -9.8};
   double end_time = 1.0;  // s; default for `run` without --until
-  // <max_particles>: the most fluid particles a world may ask for; building one with more is
-  // refused (driver/build.cpp), as is one that would not fit in the machine's memory.
+  // <max_particles>: the most fluid particles a world may ask for; load_world refuses one with
+  // more, or one that would not fit in the machine's memory (scene/particle_budget).
   long max_particles = 10'000'000;
   std::string max_particles_location{};  // "FILE:LINE" of <max_particles>, when given
   // The plugin's values for the parameter tables of the step, its solver and its forces
