@@ -52,8 +52,9 @@ const CLI::Validator kPositive(
 void add_max_particles(CLI::App *command, std::optional<int> &max_particles) {
   command
       ->add_option("--max-particles", max_particles,
-                   "Most fluid particles the world may hold (default: the world's "
-                   "<max_particles>, else 10000000)")
+                   fmt::format("Most fluid particles the world may hold (default: the world's "
+                               "<max_particles>, else {})",
+                               hydrolink::scene::WorldConfig{}.max_particles))
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
 }
 

@@ -561,8 +561,7 @@ void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   warn_unused(plugin, config);
   read_number(plugin, "end_time", config.end_time, kPositive);
   if (const auto e = plugin.child("max_particles")) {
-    config.max_particles = e->to_int();
-    if (config.max_particles < 1) e->fail("must be at least 1, got " + e->text());
+    config.max_particles = e->to_int({1, kInf, false, false});
     config.max_particles_location = e->where();
   }
   read_fluids(plugin, config);

@@ -11,6 +11,11 @@
 namespace hydrolink::scene {
 namespace {
 
+// Peak memory per fluid particle, measured: dam_break_7k and dam_break_59k peak at 55 and 103 MB
+// (particles, neighbour lists, solver state, boundary), about 0.9 kB per fluid particle more.
+// The walls' boundary particles come on top; they scale with the walls' area, not the fluid's.
+constexpr double kBytesPerParticle = 1000.0;
+
 // Bytes of memory the machine can still give (Linux: MemAvailable); 0 when unknown.
 double available_memory() {
   std::ifstream meminfo("/proc/meminfo");

@@ -340,6 +340,12 @@ int PluginElement::to_int() const {
   return value;
 }
 
+int PluginElement::to_int(const Range &range) const {
+  const int value = to_int();
+  if (!range.contains(value)) fail(range.text() + ", got " + text());
+  return value;
+}
+
 Vec3 PluginElement::to_vec3() const {
   const std::string t = text();
   const auto tokens = split_ws(t);
@@ -359,12 +365,9 @@ void PluginElement::read_into(const Parameter &parameter, ParameterValues &value
     case Parameter::Kind::number:
       values.set(parameter.name, to_double(parameter.range));
       return;
-    case Parameter::Kind::integer: {
-      const int value = to_int();
-      if (!parameter.range.contains(value)) fail(parameter.range.text() + ", got " + text());
-      values.set(parameter.name, static_cast<double>(value));
+    case Parameter::Kind::integer:
+      values.set(parameter.name, static_cast<double>(to_int(parameter.range)));
       return;
-    }
     case Parameter::Kind::choice:
       values.set(parameter.name, to_choice(parameter.choices()));
       return;

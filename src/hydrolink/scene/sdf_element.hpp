@@ -81,6 +81,7 @@ class PluginElement {
   double to_double() const;  // finite number only
   double to_double(const Range &range) const;
   int to_int() const;
+  int to_int(const Range &range) const;
   Vec3 to_vec3() const;  // "x y z", finite
   // One of `names`; the error lists them.
   std::string to_choice(const std::vector<std::string_view> &names) const;
