@@ -54,6 +54,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/boundary/moving_boundary.cpp
   src/hydrolink/boundary/boundary_set.cpp
   src/hydrolink/rigid/factory.cpp
+  src/hydrolink/rigid/gz/compiled_sdf.cpp
   src/hydrolink/rigid/gz/gz_world.cpp
   src/hydrolink/coupling/exchange.cpp
   src/hydrolink/control/travelling_wave.cpp

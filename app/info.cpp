@@ -64,7 +64,8 @@ void print_moving_models(std::ostream &out, const driver::World &world) {
     fmt::print(out, "  {}::{}: {}, parent '{}', child '{}'", j.model, j.name, j.type, j.parent,
                j.child);
     if (j.dofs == 1)
-      fmt::print(out, ", limits [{:.4g}, {:.4g}], effort <= {:.4g}", j.lower, j.upper, j.effort);
+      fmt::print(out, ", limits [{:.4g}, {:.4g}], effort <= {:.4g}", j.axes[0].lower,
+                 j.axes[0].upper, j.axes[0].effort);
     fmt::print(out, "\n");
   }
   fmt::print(out, "controllers             {}\n", c.controllers.size());

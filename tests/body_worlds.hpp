@@ -1,5 +1,5 @@
 // Worlds for the coupling tests: a closed box tank of water with moving models in it, written
-// to a temporary SDF file (the rigid engine reads the same file as the scene).
+// to a temporary SDF file.
 #pragma once
 
 #include "validation_support.hpp"

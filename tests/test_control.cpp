@@ -86,9 +86,10 @@ TEST(Controllers, ReadsJointLimitsAndThePluginInsideTheModel) {
       testing::load_text_world(testing::chain_world(kWave), "control_chain");
   ASSERT_EQ(c.joints.size(), 2u);
   EXPECT_EQ(c.joints[0].dofs, 1);
-  EXPECT_EQ(c.joints[0].lower, -0.5);
-  EXPECT_EQ(c.joints[0].upper, 0.6);
-  EXPECT_EQ(c.joints[0].effort, 0.05);
+  ASSERT_EQ(c.joints[0].axes.size(), 1u);
+  EXPECT_EQ(c.joints[0].axes[0].lower, -0.5);
+  EXPECT_EQ(c.joints[0].axes[0].upper, 0.6);
+  EXPECT_EQ(c.joints[0].axes[0].effort, 0.05);
   EXPECT_EQ(c.joints[1].dofs, 0);
   ASSERT_EQ(c.controllers.size(), 1u);
   EXPECT_EQ(c.controllers[0].model, "chain");

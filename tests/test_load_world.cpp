@@ -336,9 +336,11 @@ TEST_F(LoadWorld, ReadsTheLinksAndJointsOfMovingModels) {
   EXPECT_TRUE(base.inertia.isApprox(Vec3(2, 1, 3).asDiagonal().toDenseMatrix(), 1e-12))
       << base.inertia;
   // The model's x axis in the tip's frame (turned 90 degrees about z): -y.
-  EXPECT_TRUE(c.joints[0].axis.isApprox(Vec3(0, -1, 0), 1e-12)) << c.joints[0].axis.transpose();
-  EXPECT_DOUBLE_EQ(c.joints[0].damping, 0.3);
-  EXPECT_DOUBLE_EQ(c.joints[0].friction, 0.1);
+  ASSERT_EQ(c.joints[0].axes.size(), 1u);
+  const JointAxis &axis = c.joints[0].axes[0];
+  EXPECT_TRUE(axis.xyz.isApprox(Vec3(0, -1, 0), 1e-12)) << axis.xyz.transpose();
+  EXPECT_DOUBLE_EQ(axis.damping, 0.3);
+  EXPECT_DOUBLE_EQ(axis.friction, 0.1);
   EXPECT_TRUE(c.joints[0].pose_in_child.translation().isApprox(Vec3(0.5, 0, 0)));
 }
 
@@ -698,7 +700,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
       }
     }
   }
-  EXPECT_EQ(count, 24);
+  EXPECT_EQ(count, 26);
   // And the list covers the folder.
   int files = 0;
   for (const auto &f : fs::directory_iterator(dir)) files += f.path().extension() == ".sdf";

@@ -32,7 +32,7 @@ Factory factory_of(const scene::ModelPlugin &plugin) {
 }  // namespace
 
 Controllers::Controllers(const scene::WorldConfig &config) {
-  for (const scene::Joint &j : config.joints) effort_limits_.push_back(j.effort);
+  for (const scene::Joint &j : config.joints) effort_limits_.push_back(j.effort_limit());
   std::vector<std::string> models;
   for (const scene::ModelPlugin &plugin : config.controllers) {
     const Factory make = factory_of(plugin);

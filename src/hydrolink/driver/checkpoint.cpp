@@ -1,5 +1,6 @@
 #include "hydrolink/driver/checkpoint.hpp"
 
+#include "hydrolink/hash.hpp"
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/io/atomic_file.hpp"
 
@@ -27,22 +28,10 @@ struct Section {
 constexpr Section kClock{"CLCK", 1}, kParticles{"PART", 2}, kStages{"STGE", 1}, kWalls{"WALL", 1},
     kRigid{"RIGD", 2}, kRunPosition{"RUNP", 1};
 
-std::uint64_t fnv1a(const char *data, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i)
-    h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
-  return h;
-}
-
 std::string read_file(const std::filesystem::path &file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot read the file");
   return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::uint64_t world_hash(const World &world) {
-  const std::string text = read_file(world.config.file);
-  return fnv1a(text.data(), text.size());
 }
 
 class Writer {
@@ -63,7 +52,7 @@ class Writer {
       bytes_.append(reinterpret_cast<const char *>(values.data()), values.size() * sizeof(T));
   }
   std::string finish() {
-    put(fnv1a(bytes_.data(), bytes_.size()));
+    put(fnv1a(bytes_));
     return std::move(bytes_);
   }
 
@@ -116,7 +105,8 @@ class Reader {
     const std::size_t body = bytes_.size() - sizeof(std::uint64_t);
     std::uint64_t stored;
     std::memcpy(&stored, bytes_.data() + body, sizeof(stored));
-    if (stored != fnv1a(bytes_.data(), body)) fail("its checksum does not match (damaged file)");
+    if (stored != fnv1a(std::string_view(bytes_).substr(0, body)))
+      fail("its checksum does not match (damaged file)");
   }
   void check_consumed() const {
     if (at_ + sizeof(std::uint64_t) != bytes_.size()) fail("unexpected data at its end");
@@ -163,7 +153,7 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   Writer w;
   for (char c : kMagic) w.put(c);
   w.put(kVersion);
-  w.put(world_hash(world));
+  w.put(world.config.source_hash);
   const sph::Simulation::Clock clock = world.fluid.clock();
   w.begin(kClock);
   w.put(clock.time), w.put(clock.dt), w.put(static_cast<std::uint64_t>(clock.steps));
@@ -200,7 +190,7 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   r.check_checksum();
   if (const auto version = r.get<std::uint32_t>(); version != kVersion)
     r.fail(fmt::format("version {} (this hydrolink reads {})", version, kVersion));
-  if (r.get<std::uint64_t>() != world_hash(world))
+  if (r.get<std::uint64_t>() != world.config.source_hash)
     r.fail("it was written for another world (or the world file " + world.config.file +
            " has changed since)");
   sph::Simulation::Clock clock;

@@ -1,5 +1,6 @@
 #include "hydrolink/scene/load_world.hpp"
 
+#include "hydrolink/hash.hpp"
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
@@ -32,6 +33,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -217,6 +220,8 @@ class SceneReader {
                   "': a non-static model nested in another model is not supported yet (make it "
                   "a top-level model of the world)");
     }
+    if (!is_static)
+      config_.models.push_back({name, model.SelfCollide(), where(model.Element(), file_)});
     for (uint64_t l = 0; l < model.LinkCount(); ++l) {
       const sdf::Link &link = *model.LinkByIndex(l);
       const Pose link_pose = pose * resolve_pose(link, file_);
@@ -280,31 +285,46 @@ class SceneReader {
     Joint out{model, joint.Name(), type == names.end() ? "invalid" : type->second,
               joint.ParentLinkName(), joint.ChildLinkName()};
     out.location = where(joint.Element(), file_);
+    if (out.type == "gearbox" || out.type == "revolute2" || out.type == "invalid")
+      fail_at(joint.Element(), file_,
+              fmt::format("joint '{}' of model '{}': {} joints are not supported (the rigid "
+                          "engine, DART through gz-physics 5, cannot build them)",
+                          joint.Name(), model, out.type));
     ignition::math::Pose3d in_child;
     if (const sdf::Errors e = joint.SemanticPose().Resolve(in_child, joint.ChildLinkName());
         e.empty())
       out.pose_in_child = to_eigen(in_child);
-    const bool one_dof = joint.Type() == sdf::JointType::REVOLUTE ||
-                         joint.Type() == sdf::JointType::CONTINUOUS ||
-                         joint.Type() == sdf::JointType::PRISMATIC;
-    if (one_dof && joint.Axis(0)) {
-      const sdf::JointAxis &axis = *joint.Axis(0);
-      out.dofs = 1;
-      // sdformat's defaults are +-1e16 for "no position limit" and -1 for "no effort limit".
-      if (joint.Type() != sdf::JointType::CONTINUOUS) {
-        if (axis.Lower() > -1e15) out.lower = axis.Lower();
-        if (axis.Upper() < 1e15) out.upper = axis.Upper();
-      }
-      if (axis.Effort() >= 0) out.effort = axis.Effort();
-      ignition::math::Vector3d xyz;
-      if (const sdf::Errors e = axis.ResolveXyz(xyz, joint.ChildLinkName()); !e.empty())
-        fail_at(joint.Element(), file_,
-                "cannot resolve the axis in the child link's frame: " + trim(e.front().Message()));
-      out.axis = to_eigen(xyz).normalized();
-      out.damping = axis.Damping();
-      out.friction = axis.Friction();
-    }
+    out.dofs = joint.Type() == sdf::JointType::REVOLUTE ||
+                       joint.Type() == sdf::JointType::CONTINUOUS ||
+                       joint.Type() == sdf::JointType::PRISMATIC
+                   ? 1
+                   : 0;
+    for (unsigned a = 0; a < 2 && joint.Axis(a); ++a)
+      out.axes.push_back(read_axis(joint, *joint.Axis(a)));
+    if (joint.Type() == sdf::JointType::SCREW) out.thread_pitch = joint.ThreadPitch();
     config_.joints.push_back(std::move(out));
+  }
+
+  JointAxis read_axis(const sdf::Joint &joint, const sdf::JointAxis &axis) {
+    JointAxis out;
+    // sdformat's defaults are +-1e16 for "no position limit" and -1 for "no effort or velocity
+    // limit".
+    if (joint.Type() != sdf::JointType::CONTINUOUS) {
+      if (axis.Lower() > -1e15) out.lower = axis.Lower();
+      if (axis.Upper() < 1e15) out.upper = axis.Upper();
+    }
+    if (axis.Effort() >= 0) out.effort = axis.Effort();
+    if (axis.MaxVelocity() >= 0) out.max_velocity = axis.MaxVelocity();
+    ignition::math::Vector3d xyz;
+    if (const sdf::Errors e = axis.ResolveXyz(xyz, joint.ChildLinkName()); !e.empty())
+      fail_at(axis.Element(), file_,
+              "cannot resolve the axis in the child link's frame: " + trim(e.front().Message()));
+    out.xyz = to_eigen(xyz).normalized();
+    out.damping = axis.Damping();
+    out.friction = axis.Friction();
+    out.spring_reference = axis.SpringReference();
+    out.spring_stiffness = axis.SpringStiffness();
+    return out;
   }
 
   // hydrolink's own plugins are controllers; other plugins (gz-sim systems) are not ours to run.
@@ -341,6 +361,7 @@ class SceneReader {
     out.name = collision.Name();
     out.pose = resolve_pose(collision, file_);
     out.location = where(collision.Element(), file_);
+    out.surface = read_surface(collision.Element(), what);
     const auto require = [&](bool ok, const sdf::ElementPtr &elem, const std::string &message) {
       if (!ok) fail_at(elem, file_, what + ": " + message);
     };
@@ -409,6 +430,42 @@ class SceneReader {
                          : "<" + kind + "> collisions are not supported"));
       }
     }
+    return out;
+  }
+
+  // sdformat 12 has no DOM class for friction and bounce: read from the element, whose
+  // children sdformat has already checked for type.
+  Surface read_surface(const sdf::ElementPtr &collision, const std::string &what) {
+    Surface out;
+    const auto child = [](const sdf::ElementPtr &e, const char *name) {
+      return e && e->HasElement(name) ? e->GetElement(name) : sdf::ElementPtr();
+    };
+    const sdf::ElementPtr surface = child(collision, "surface");
+    const auto read = [&](const sdf::ElementPtr &parent, const char *name, auto &value) {
+      if (const sdf::ElementPtr e = child(parent, name))
+        value = e->Get<std::remove_reference_t<decltype(value)>>();
+    };
+    // sdformat checks the ranges but lets NaN through.
+    const auto in_range = [&](const sdf::ElementPtr &parent, const char *name, double &value,
+                              double most) {
+      read(parent, name, value);
+      if (!(value >= 0 && value <= most))
+        fail_at(child(parent, name), file_,
+                fmt::format("{}: <{}> must be in [0, {}], got {}", what, name, most, value));
+    };
+    constexpr double kNoSlip = std::numeric_limits<double>::infinity();
+    const sdf::ElementPtr ode = child(child(surface, "friction"), "ode");
+    in_range(ode, "mu", out.mu, kNoSlip);
+    in_range(ode, "mu2", out.mu2, kNoSlip);
+    in_range(ode, "slip1", out.slip1, std::numeric_limits<double>::max());
+    in_range(ode, "slip2", out.slip2, std::numeric_limits<double>::max());
+    if (const sdf::ElementPtr e = child(ode, "fdir1")) {
+      out.fdir1 = to_eigen(e->Get<ignition::math::Vector3d>());
+      if (!out.fdir1.allFinite()) fail_at(e, file_, what + ": <fdir1> must be a finite vector");
+    }
+    in_range(child(surface, "bounce"), "restitution_coefficient", out.restitution, 1.0);
+    if (const sdf::ElementPtr e = child(child(surface, "contact"), "collide_bitmask"))
+      out.collide_bitmask = e->Get<unsigned int>();
     return out;
   }
 
@@ -578,10 +635,11 @@ void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   }
 }
 
-}  // namespace
-
 namespace fs = std::filesystem;
 
+// How hydrolink parses a world file (absolute path): unknown elements are errors, and an
+// <include><uri> that is a relative path sdformat cannot find from the working directory
+// resolves against the world file's directory.
 sdf::ParserConfig parser_config(const std::string &world_file) {
   sdf::ParserConfig parser = sdf::ParserConfig::GlobalConfig();
   // Default is to silently copy unknown elements: a typo like <statc> would be ignored.
@@ -596,6 +654,8 @@ sdf::ParserConfig parser_config(const std::string &world_file) {
   return parser;
 }
 
+}  // namespace
+
 WorldConfig load_world(const std::string &path, std::optional<int> max_particles) {
   // Absolute first: sdformat resolves a bare "world.sdf" to its own spec file.
   const std::string file = fs::absolute(fs::path(path)).lexically_normal().string();
@@ -603,6 +663,9 @@ WorldConfig load_world(const std::string &path, std::optional<int> max_particles
   if (!fs::exists(file, ec)) throw InputError(file + ": no such file");
   // A directory would be read as a model directory (model.config).
   if (!fs::is_regular_file(file, ec)) throw InputError(file + ": not a regular file");
+
+  std::ifstream bytes(file, std::ios::binary);
+  const std::uint64_t source_hash = fnv1a(std::string(std::istreambuf_iterator<char>(bytes), {}));
 
   sdf::Root root;
   sdf::Errors errors;
@@ -629,6 +692,7 @@ WorldConfig load_world(const std::string &path, std::optional<int> max_particles
 
   WorldConfig config;
   config.file = file;
+  config.source_hash = source_hash;
   config.name = world.Name();
   for (const auto &w : console_warnings) config.warnings.push_back(file + ": sdformat: " + w);
 

@@ -3,8 +3,6 @@
 
 #include "hydrolink/scene/world_config.hpp"
 
-#include <sdf/ParserConfig.hh>
-
 #include <optional>
 #include <string>
 
@@ -15,10 +13,5 @@ namespace hydrolink::scene {
 // in its place: the command line's) or the machine's memory takes. Relative paths are made
 // absolute first (sdformat would otherwise load its own spec files for names like world.sdf).
 WorldConfig load_world(const std::string &path, std::optional<int> max_particles = {});
-
-// How hydrolink parses a world file (absolute path), for every reader of it: unknown elements
-// are errors, and an <include><uri> that is a relative path sdformat cannot find from the
-// working directory resolves against the world file's directory.
-sdf::ParserConfig parser_config(const std::string &world_file);
 
 }  // namespace hydrolink::scene

@@ -1,6 +1,7 @@
 // Plain, read-only description of a world as read from its SDF file: the fluid plugin's
-// parameters, the fluids, every static collision shape and the moving models. Built once by load_world(), never changed
-// during a run.
+// parameters, the fluids, every static collision shape and the moving models with all a rigid
+// engine needs to build them (rigid/factory.hpp). Built once by load_world(), never changed
+// during a run; it holds no SDF objects, so nothing reads the file again.
 #pragma once
 
 #include "hydrolink/parameter.hpp"
@@ -55,12 +56,23 @@ struct Mesh {
 };
 using Shape = std::variant<Box, Sphere, Cylinder, Capsule, Ellipsoid, Plane, Mesh>;
 
+// <surface> of a collision: how it touches other collisions in the rigid engine, with SDF's
+// defaults. The fluid does not read it.
+struct Surface {
+  double mu = 1.0, mu2 = 1.0;  // Coulomb friction along the first and second directions
+  Vec3 fdir1 = Vec3::Zero();   // first friction direction, collision frame; zero: the engine picks
+  double slip1 = 0.0, slip2 = 0.0;    // force-dependent slip, m/(N s)
+  double restitution = 0.0;           // <bounce><restitution_coefficient>
+  unsigned collide_bitmask = 0xffff;  // collisions whose masks share no bit never touch
+};
+
 struct Collision {
   std::string model, link, name;
   // Collision frame in world coordinates (static collisions) or in its link's frame (links
   // of moving models).
   Pose pose = Pose::Identity();
   Shape shape;
+  Surface surface{};
   std::string location{};  // "FILE:LINE" of the <collision>, for error messages
 };
 
@@ -73,23 +85,47 @@ struct Link {
   // About the centre of mass, in the link frame's axes (SDF's <inertia> rotated out of the
   // inertial frame), kg m^2.
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  std::vector<Collision> collisions;   // poses relative to the link frame
+  std::vector<Collision> collisions;  // poses relative to the link frame
   std::string location{};
 };
 
-struct Joint {
-  std::string model, name, type, parent, child;
-  // Revolute, continuous and prismatic joints have one degree of freedom a controller can drive;
-  // other types have 0 here. Limits from <axis><limit>; SDF's "no limit" reads as infinity.
-  int dofs = 0;
+// An <axis> or <axis2> of a joint, in the child link's frame. SDF's "no limit" reads as
+// infinity.
+struct JointAxis {
+  Vec3 xyz = Vec3::UnitZ();                                 // unit
   double lower = -std::numeric_limits<double>::infinity();  // rad or m
   double upper = std::numeric_limits<double>::infinity();
-  double effort = std::numeric_limits<double>::infinity();  // |effort| bound, N m or N
-  // Of one-degree-of-freedom joints: the unit axis in the child link's frame, and <dynamics>.
-  Vec3 axis = Vec3::UnitZ();
-  double damping = 0.0;   // N m s/rad or N s/m
-  double friction = 0.0;  // N m or N
+  double effort = std::numeric_limits<double>::infinity();        // |effort| bound, N m or N
+  double max_velocity = std::numeric_limits<double>::infinity();  // rad/s or m/s
+  // <dynamics>
+  double damping = 0.0;                                   // N m s/rad or N s/m
+  double friction = 0.0;                                  // N m or N
+  double spring_reference = 0.0, spring_stiffness = 0.0;  // rad or m, N m/rad or N/m
+};
+
+struct Joint {
+  std::string model, name, type, parent, child;  // parent "world": the joint holds the child
+  // Revolute, continuous and prismatic joints have one degree of freedom a controller can drive;
+  // other types have 0 here.
+  int dofs = 0;
+  // One per axis the type has: revolute, continuous, prismatic and screw 1 (a continuous joint
+  // has no position limits), universal 2, fixed and ball none. load_world refuses gearbox and
+  // revolute2 joints, which DART cannot build.
+  std::vector<JointAxis> axes{};
+  double thread_pitch = 0.0;              // of a screw joint, <thread_pitch>
   Pose pose_in_child = Pose::Identity();  // the joint frame, in the child link's frame
+  std::string location{};
+
+  // The |effort| bound a controller's command is clamped to.
+  double effort_limit() const {
+    return dofs == 1 ? axes[0].effort : std::numeric_limits<double>::infinity();
+  }
+};
+
+// A non-static model: its links and joints carry its name.
+struct Model {
+  std::string name;
+  bool self_collide = false;  // <self_collide>: its links collide with each other
   std::string location{};
 };
 
@@ -113,7 +149,7 @@ struct FluidPhase {
   ParameterValues material;  // for sph/material.hpp's table
   std::vector<Block> blocks;
 
-  double density() const { return material.number(sph::kRestDensity); }      // kg/m^3
+  double density() const { return material.number(sph::kRestDensity); }           // kg/m^3
   double viscosity() const { return material.number(sph::kKinematicViscosity); }  // m^2/s
 };
 
@@ -128,6 +164,8 @@ struct TransportConfig {
 
 struct WorldConfig {
   std::string file;  // absolute path of the SDF file
+  // fnv1a of its bytes as loaded: a checkpoint carries it, so that --resume refuses another world.
+  std::uint64_t source_hash = 0;
   std::string name;  // world name
   Vec3 gravity{0, 0, -9.8};
   double end_time = 1.0;  // s; default for `run` without --until
@@ -143,6 +181,7 @@ struct WorldConfig {
   OutputConfig output;
   TransportConfig transport;
   std::vector<Collision> static_collisions;
+  std::vector<Model> models;  // non-static, in SDF order
   std::vector<Link> links;    // of non-static models, in SDF order
   std::vector<Joint> joints;  // of non-static models
   std::vector<ModelPlugin> controllers;

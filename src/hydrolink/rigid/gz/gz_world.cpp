@@ -1,7 +1,7 @@
 #include "hydrolink/rigid/gz/gz_world.hpp"
 
 #include "hydrolink/input_error.hpp"
-#include "hydrolink/scene/load_world.hpp"
+#include "hydrolink/rigid/gz/compiled_sdf.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 
 #include <fmt/format.h>
@@ -66,7 +66,7 @@ class GzWorld final : public RigidWorld {
  public:
   explicit GzWorld(const scene::WorldConfig &config) : step_(config.rigid_step) {
     load_engine(config.file);
-    load_world(config);
+    build_world(config);
   }
 
   void read_links(std::vector<LinkState> &out) const override {
@@ -158,10 +158,12 @@ class GzWorld final : public RigidWorld {
       throw InputError(fmt::format("{}: the dartsim plugin lacks a feature hydrolink needs", file));
   }
 
-  void load_world(const scene::WorldConfig &config) {
-    const sdf::Errors errors = root_.Load(config.file, scene::parser_config(config.file));
+  void build_world(const scene::WorldConfig &config) {
+    const sdf::Errors errors = root_.LoadSdfString(gz::compiled_sdf(config));
     if (!errors.empty() || root_.WorldCount() != 1)
-      throw InputError(config.file + ": the rigid-body engine could not load the world");
+      throw InputError(
+          fmt::format("{}: the rigid-body engine could not read the compiled world: {}",
+                      config.file, errors.empty() ? "no world" : errors.front().Message()));
     {
       // dartsim logs an error for every mesh collision it skips; they are attached below.
       const int verbosity = ignition::common::Console::Verbosity();
@@ -170,33 +172,40 @@ class GzWorld final : public RigidWorld {
       ignition::common::Console::SetVerbosity(verbosity);
     }
     if (!world_) throw InputError(config.file + ": dartsim could not build the world");
-    for (const scene::Link &l : config.links) {
-      auto model = world_->GetModel(l.model);
-      Link link = model ? model->GetLink(l.name) : nullptr;
-      if (!link)
-        throw InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
-                                     l.location, l.name, l.model));
+    for (std::size_t k = 0; k < config.links.size(); ++k) {
+      const scene::Link &l = config.links[k];
+      Link link = find_link(model_of(config, l.model), gz::link_name(k), l.location);
       links_.push_back(link);
       com_.push_back(l.center_of_mass);
       for (const scene::Collision &c : l.collisions) attach_mesh(link, c, c.pose);
     }
-    for (const scene::Joint &j : config.joints) {
-      auto model = world_->GetModel(j.model);
-      Joint joint = model && j.dofs == 1 ? model->GetJoint(j.name) : nullptr;
+    for (std::size_t k = 0; k < config.joints.size(); ++k) {
+      const scene::Joint &j = config.joints[k];
+      Joint joint = j.dofs == 1
+                        ? world_->GetModel(model_of(config, j.model))->GetJoint(gz::joint_name(k))
+                        : nullptr;
       if (j.dofs == 1 && !joint)
         throw InputError(fmt::format("{}: dartsim did not build joint '{}' of model '{}'",
                                      j.location, j.name, j.model));
       joints_.push_back(joint);
     }
-    for (const scene::Collision &c : config.static_collisions) {
-      if (!std::holds_alternative<scene::Mesh>(c.shape)) continue;
-      auto model = world_->GetModel(c.model);
-      Link link = model ? model->GetLink(c.link) : nullptr;
-      if (!link)
-        throw InputError(fmt::format("{}: dartsim did not build link '{}' of model '{}'",
-                                     c.location, c.link, c.model));
-      attach_mesh(link, c, link->FrameDataRelativeToWorld().pose.inverse() * c.pose);
-    }
+    const Link ground = find_link(gz::kStaticModel, gz::kStaticLink, config.file);
+    for (const scene::Collision &c : config.static_collisions) attach_mesh(ground, c, c.pose);
+  }
+
+  static std::string model_of(const scene::WorldConfig &config, const std::string &name) {
+    for (std::size_t m = 0; m < config.models.size(); ++m)
+      if (config.models[m].name == name) return gz::model_name(m);
+    throw std::logic_error("a link or joint of model '" + name + "', which the config lacks");
+  }
+
+  Link find_link(const std::string &model, const std::string &name, const std::string &where) {
+    auto m = world_->GetModel(model);
+    Link link = m ? m->GetLink(name) : nullptr;
+    if (!link)
+      throw InputError(
+          fmt::format("{}: dartsim did not build link {} of model {}", where, name, model));
+    return link;
   }
 
   // dartsim builds every collision from SDF but meshes; those are attached here.

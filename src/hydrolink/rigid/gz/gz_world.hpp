@@ -1,7 +1,7 @@
 // RigidWorld on gz-physics 5 (ignition-physics) with its dartsim plugin, loaded at run time
-// from the engine directory of the installed package. The world is built from the same SDF file
-// the scene was read from (sdf::ConstructSdfWorld); mesh collisions are attached afterwards,
-// because dartsim does not build them from SDF.
+// from the engine directory of the installed package. The world is built from the compiled world
+// alone, written as SDF text for sdf::ConstructSdfWorld (compiled_sdf.hpp); mesh collisions are
+// attached afterwards, because dartsim does not build them from SDF.
 #pragma once
 
 #include "hydrolink/rigid/rigid_world.hpp"
