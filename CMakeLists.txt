@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tinyxml2 REQUIRED)  # checks COLLADA files before ign-common reads them
+find_package(console_bridge REQUIRED)  # urdfdom logs through it while sdformat loads a world
 find_package(ignition-common4 REQUIRED COMPONENTS graphics)
 find_package(ignition-physics5 REQUIRED COMPONENTS sdf mesh)
 find_package(ignition-plugin1 REQUIRED COMPONENTS loader)
@@ -95,7 +96,7 @@ add_library(hydrolink_core STATIC
 )
 target_include_directories(hydrolink_core PUBLIC src)
 target_link_libraries(hydrolink_core PUBLIC ignition-common4::ignition-common4-graphics)
-target_link_libraries(hydrolink_core PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(hydrolink_core PRIVATE tinyxml2::tinyxml2 console_bridge::console_bridge)
 target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12 OpenMP::OpenMP_CXX
   nlohmann_json::nlohmann_json fmt::fmt ignition-physics5::ignition-physics5-sdf
   ignition-physics5::ignition-physics5-mesh ignition-plugin1::loader dart)

@@ -14,7 +14,7 @@ packages=(
   libignition-transport-dev libignition-msgs-dev ignition-transport-cli
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
-  libtinyxml2-dev
+  libtinyxml2-dev libconsole-bridge-dev
   clang libclang-rt-14-dev libomp-dev  # the fuzz targets (.ci/run, README "Fuzzing")
 )
 

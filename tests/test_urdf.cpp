@@ -4,13 +4,19 @@
 // links must get boundary particles, and a short run in the tank must keep the robot afloat and
 // its hinge closed. Masses and shapes must come through exactly (1e-9); the run's bounds come
 // from energy: released above its floating height, the base cannot bob further than an undamped
-// oscillator would.
+// oscillator would. A broken URDF is refused with urdfdom's reason in the message, and loading
+// prints nothing of urdfdom's own (which sdformat also asks about every SDF file it fails on).
 #include "body_worlds.hpp"
+
+#include "hydrolink/input_error.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace hydrolink {
 namespace {
@@ -125,6 +131,48 @@ TEST(Urdf, BuildsAndStaysAfloat) {
   EXPECT_GT(rebound, lowest + 0.005);
   EXPECT_LT(worst_angle, 0.8 + 0.05);  // the URDF's limits, and DART's limit slack
   EXPECT_LT(worst_gap, 1e-4);          // DART keeps the joint closed
+}
+
+// Loads `text` as NAME, expecting an InputError: returns its message, and in `printed` what
+// the load wrote to stderr.
+std::string load_error(const std::string &text, const std::string &name, std::string &printed) {
+  std::string message = "no InputError";
+  ::testing::internal::CaptureStderr();
+  try {
+    testing::load_text_world(text, name);
+  } catch (const InputError &e) {
+    message = e.what();
+  }
+  printed = ::testing::internal::GetCapturedStderr();
+  std::printf("  error: %s\n  printed: '%s'\n", message.c_str(), printed.c_str());
+  return message;
+}
+
+TEST(Urdf, ABrokenUrdfIsRefusedWithUrdfdomsReasonAndNothingPrinted) {
+  std::stringstream urdf;
+  urdf << std::ifstream(kModelDir + "/model.urdf").rdbuf();
+  std::string broken = urdf.str();
+  const std::string child = "<child link=\"flap\"/>";
+  ASSERT_NE(broken.find(child), std::string::npos);
+  broken.replace(broken.find(child), child.size(), "<child link=\"nothing\"/>");
+  const auto file = std::filesystem::temp_directory_path() /
+                    fmt::format("hydrolink_broken_{}.urdf", static_cast<long>(::getpid()));
+  std::ofstream(file) << broken;
+  std::string printed;
+  const std::string message =
+      load_error(testing::tank_world(kTank, include(file.string())), "urdf_broken", printed);
+  EXPECT_NE(message.find("urdfdom: Failed to build tree: child link [nothing]"), std::string::npos);
+  EXPECT_EQ(printed, "");
+}
+
+TEST(Urdf, AnSdfErrorPrintsNothingOfUrdfdom) {
+  std::string world = testing::tank_world(kTank, "");
+  const std::string gravity = "<gravity>0 0 -9.81</gravity>";
+  world.replace(world.find(gravity), gravity.size(), "<gravity>nan 0 -9.81</gravity>");
+  std::string printed;
+  const std::string message = load_error(world, "nan_gravity", printed);
+  EXPECT_NE(message.find("<gravity>"), std::string::npos);
+  EXPECT_EQ(printed, "");
 }
 
 }  // namespace

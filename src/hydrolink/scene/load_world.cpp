@@ -27,6 +27,7 @@
 #include <sdf/Sphere.hh>
 #include <sdf/World.hh>
 
+#include <console_bridge/console.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -50,6 +51,24 @@ std::string trim(std::string s) {
   if (first == std::string::npos) return {};
   return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
 }
+
+// urdfdom, which sdformat asks about every file it fails to read as SDF, logs through
+// console_bridge straight to stderr: its errors are kept here instead.
+class UrdfLog final : public console_bridge::OutputHandler {
+ public:
+  UrdfLog() { console_bridge::useOutputHandler(this); }
+  ~UrdfLog() override { console_bridge::restorePreviousOutputHandler(); }
+  UrdfLog(const UrdfLog &) = delete;
+  UrdfLog &operator=(const UrdfLog &) = delete;
+
+  void log(const std::string &text, console_bridge::LogLevel level, const char *, int) override {
+    // The one urdfdom gives for any file that is not a URDF says nothing about an SDF file.
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR &&
+        text.find("Could not find the 'robot' element") == std::string::npos)
+      errors.push_back("urdfdom: " + trim(text));
+  }
+  std::vector<std::string> errors;
+};
 
 // sdformat prints the details of XML parse errors (including their line) to its console
 // instead of returning them, so the console is redirected into a buffer while loading.
@@ -80,6 +99,7 @@ class ConsoleCapture {
         out.back() += trim(line);
       }
     }
+    if (label == "Error") out.insert(out.end(), urdf_.errors.begin(), urdf_.errors.end());
     return out;
   }
 
@@ -87,6 +107,7 @@ class ConsoleCapture {
   sdf::Console::ConsoleStream &stream_;
   std::ostream *previous_;
   std::ostringstream buffer_;
+  UrdfLog urdf_;
 };
 
 // Element named by an sdformat error: the last step of its XML path, without predicates.
@@ -168,8 +189,10 @@ std::optional<int> line_of_named(const std::string &file, const std::string &tag
   bool details_used = false;
   for (const sdf::Error *e : located) {
     std::string message = message_of(*e);
-    // The console explains why an element could not be read (e.g. "Unable to set value").
-    if (!details_used && !details.empty() && e->Code() == sdf::ErrorCode::ELEMENT_INVALID) {
+    // The console explains why an element or an included file could not be read (e.g. "Unable
+    // to set value", or urdfdom naming what is wrong in a URDF).
+    if (!details_used && !details.empty() &&
+        (e->Code() == sdf::ErrorCode::ELEMENT_INVALID || e->Code() == sdf::ErrorCode::FILE_READ)) {
       message += " (" + details + ")";
       details_used = true;
     }
