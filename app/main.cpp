@@ -15,9 +15,12 @@
 #include <omp.h>
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -26,6 +29,8 @@
 namespace {
 
 constexpr int kBadInput = 2;
+// libgomp's default spin before a waiting thread sleeps is 300 000 iterations (about 0.1-1 ms).
+constexpr const char *kSpinCount = "1000";
 constexpr int kDiverged = 3;
 
 // Set by SIGINT / SIGTERM; the run stops at the end of its current step. A lock-free atomic is
@@ -104,7 +109,19 @@ int run_command(const RunArgs &args) {
 
 }  // namespace
 
+// libgomp reads its wait policy once, when it loads, before main. By default its idle threads
+// spin for a while at every barrier, which is fast on an idle machine, but with another process
+// busy on one of two cores a 2-thread run slowed down about 25x: the spinning thread holds the
+// core the working one needs. Unless the user chose (OMP_WAIT_POLICY or GOMP_SPINCOUNT),
+// hydrolink runs itself again with a short spin. If that fails, it runs on as it is.
+void limit_openmp_spinning(char **argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  ::setenv("GOMP_SPINCOUNT", kSpinCount, 1);
+  ::execv("/proc/self/exe", argv);
+}
+
 int main(int argc, char **argv) {
+  limit_openmp_spinning(argv);
   CLI::App app{"hydrolink: SPH fluids coupled with articulated rigid bodies, on SDF worlds"};
   app.require_subcommand(1);
 

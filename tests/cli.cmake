@@ -106,6 +106,11 @@ add_test(NAME cli.interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
 set_tests_properties(cli.interrupt PROPERTIES LABELS unit TIMEOUT 180 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The command line's OpenMP wait setting, as summary.json reports it.
+add_test(NAME cli.openmp_wait
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openmp_wait.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
+set_tests_properties(cli.openmp_wait PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # A diverging run exits with 3 and says when, where and which check caught it: one world per
 # check (tests/worlds/diverge*.sdf say how each blows up).
 _cli_test(cli.diverge 3 stderr "diverged at t = [0-9]" "wall check" "particle [0-9]+"

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -46,6 +47,14 @@ std::vector<sph::Profile::Entry> stage_times(const World &world, const RunTotals
 
 namespace {
 
+// The OpenMP wait setting the run went with (the command line sets a short spin unless the user
+// chose one).
+std::string openmp_wait() {
+  for (const char *name : {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"})
+    if (const char *value = std::getenv(name)) return fmt::format("{}={}", name, value);
+  return "libgomp default";
+}
+
 void write_summary(const std::filesystem::path &path, const World &world, const RunTotals &t,
                    const std::optional<Divergence> &divergence) {
   const double steps = std::max<double>(1.0, static_cast<double>(t.steps));
@@ -54,6 +63,7 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["world"] = world.config.file;
   j["solver"] = world.fluid.solver().name();
   j["threads"] = omp_get_max_threads();
+  j["openmp_wait"] = openmp_wait();
   j["fluid_particles"] = n;
   j["boundary_particles"] = world.boundary.size();
   j["removed_particles"] = world.removed_by_walls;
