@@ -29,8 +29,6 @@
 namespace {
 
 constexpr int kBadInput = 2;
-// libgomp's default spin before a waiting thread sleeps is 300 000 iterations (about 0.1-1 ms).
-constexpr const char *kSpinCount = "1000";
 constexpr int kDiverged = 3;
 
 // Set by SIGINT / SIGTERM; the run stops at the end of its current step. A lock-free atomic is
@@ -109,14 +107,15 @@ int run_command(const RunArgs &args) {
 
 }  // namespace
 
-// libgomp reads its wait policy once, when it loads, before main. By default its idle threads
-// spin for a while at every barrier, which is fast on an idle machine, but with another process
-// busy on one of two cores a 2-thread run slowed down about 25x: the spinning thread holds the
-// core the working one needs. Unless the user chose (OMP_WAIT_POLICY or GOMP_SPINCOUNT),
-// hydrolink runs itself again with a short spin. If that fails, it runs on as it is.
+// libgomp reads its wait policy once, when it loads, before main. By default a waiting thread
+// spins for 300 000 iterations before it sleeps, which is fast on an idle machine; with another
+// process busy on one of two cores, the spinning thread holds the core the working one needs,
+// and a 2-thread run slowed down 3.8x (docs/reliability.md, "A busy machine"). Unless the user
+// chose (OMP_WAIT_POLICY or GOMP_SPINCOUNT), hydrolink runs itself again with a spin of 1000,
+// which costs a few per cent on an idle machine. If that fails, it runs on as it is.
 void limit_openmp_spinning(char **argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
-  ::setenv("GOMP_SPINCOUNT", kSpinCount, 1);
+  ::setenv("GOMP_SPINCOUNT", "1000", 1);
   ::execv("/proc/self/exe", argv);
 }
 

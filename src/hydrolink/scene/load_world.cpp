@@ -243,8 +243,7 @@ class SceneReader {
                   "': a non-static model nested in another model is not supported yet (make it "
                   "a top-level model of the world)");
     }
-    if (!is_static)
-      config_.models.push_back({name, model.SelfCollide(), where(model.Element(), file_)});
+    if (!is_static) config_.models.push_back({name, model.SelfCollide()});
     for (uint64_t l = 0; l < model.LinkCount(); ++l) {
       const sdf::Link &link = *model.LinkByIndex(l);
       const Pose link_pose = pose * resolve_pose(link, file_);
@@ -487,8 +486,7 @@ class SceneReader {
       if (!out.fdir1.allFinite()) fail_at(e, file_, what + ": <fdir1> must be a finite vector");
     }
     in_range(child(surface, "bounce"), "restitution_coefficient", out.restitution, 1.0);
-    if (const sdf::ElementPtr e = child(child(surface, "contact"), "collide_bitmask"))
-      out.collide_bitmask = e->Get<unsigned int>();
+    read(child(surface, "contact"), "collide_bitmask", out.collide_bitmask);
     return out;
   }
 

@@ -126,7 +126,6 @@ struct Joint {
 struct Model {
   std::string name;
   bool self_collide = false;  // <self_collide>: its links collide with each other
-  std::string location{};
 };
 
 class PluginElement;

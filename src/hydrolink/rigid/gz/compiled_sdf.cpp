@@ -24,7 +24,8 @@ void write_pose(Out &out, const scene::Pose &pose) {
 
 std::string vec(const Vec3 &v) { return fmt::format("{} {} {}", v.x(), v.y(), v.z()); }
 
-// Only what differs from SDF's defaults, so the engine sees what the user wrote.
+// Friction, bounce and bitmask always; the friction direction and slips only where they differ
+// from SDF's defaults, so an absent <fdir1> still leaves the direction to the engine.
 void write_surface(Out &out, const scene::Surface &s) {
   const scene::Surface defaults;
   auto o = std::back_inserter(out);
@@ -65,8 +66,8 @@ struct GeometryText {
   void operator()(const scene::Mesh &) const {}
 };
 
-void write_collisions(Out &out, const std::vector<scene::Collision> &collisions,
-                      std::size_t &count) {
+void write_collisions(Out &out, const std::vector<scene::Collision> &collisions) {
+  std::size_t count = 0;
   for (const scene::Collision &c : collisions) {
     if (std::holds_alternative<scene::Mesh>(c.shape)) continue;
     fmt::format_to(std::back_inserter(out), "<collision name=\"c{}\">", count++);
@@ -90,8 +91,7 @@ void write_link(Out &out, const scene::Link &l, std::size_t index) {
                  "</inertial>",
                  vec(l.center_of_mass), l.mass, i(0, 0), i(0, 1), i(0, 2), i(1, 1), i(1, 2),
                  i(2, 2));
-  std::size_t count = 0;
-  write_collisions(out, l.collisions, count);
+  write_collisions(out, l.collisions);
   fmt::format_to(o, "</link>");
 }
 
@@ -135,11 +135,10 @@ void write_joint(Out &out, const scene::WorldConfig &config, std::size_t index) 
 }
 
 void write_static_model(Out &out, const std::vector<scene::Collision> &collisions) {
-  std::size_t count = 0;
   fmt::format_to(std::back_inserter(out),
                  "<model name=\"{}\"><static>true</static><link name=\"{}\">", kStaticModel,
                  kStaticLink);
-  write_collisions(out, collisions, count);
+  write_collisions(out, collisions);
   fmt::format_to(std::back_inserter(out), "</link></model>");
 }
 
