@@ -31,9 +31,13 @@ find_package(ignition-transport11 REQUIRED)
 find_package(ignition-msgs8 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Not in the fuzz build either: with AVX-512, Eigen code inlined here expects 64-byte alignment
-# of matrices that DART (built for generic x86-64) allocates, and UBSan stops on it.
-if(HYDROLINK_NATIVE AND NOT HYDROLINK_SANITIZE AND NOT HYDROLINK_FUZZ)
+# Eigen's alignment is part of its ABI, and libdart (built for generic x86-64) has 16 bytes.
+# Eigen code compiled here with -march=native would otherwise assume 32 or 64 (AVX, AVX-512)
+# of matrices DART allocates, and libdart calls such code: an Eigen template that hydrolink
+# instantiates too resolves to hydrolink's copy. That crashed (a misaligned AVX-512 load in the
+# transform product behind BodyNode::addExtForce), and UBSan stopped on it.
+add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16)
+if(HYDROLINK_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(HYDROLINK_SANITIZE)
