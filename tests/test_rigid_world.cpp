@@ -2,7 +2,9 @@
 // SDF file: it builds after the file is gone, and what only the rigid engine reads comes
 // through, checked by physics. A block on a 20 degree slope slides with Coulomb's acceleration
 // g (sin a - mu cos a) when its <mu> is below tan a, holds when above, and falls through the
-// slope when their <collide_bitmask>s share no bit.
+// slope when their <collide_bitmask>s share no bit. Mesh collisions, whose surfaces the engine
+// sets apart from the others, slide and fall through as boxes do, also when a negative scale
+// mirrors them (on a link and as the static slope).
 #include "body_worlds.hpp"
 
 #include "hydrolink/rigid/factory.hpp"
@@ -19,10 +21,15 @@ namespace {
 constexpr double kSlope = 20.0 * std::numbers::pi / 180.0;
 constexpr double kGravity = 9.81;
 constexpr double kSide = 0.1;  // of the cubic block, m
+constexpr const char *kSlopeBox = "<box><size>4 1 0.1</size></box>";
 
 // The slope is a static box turned by kSlope about y, its top face through the origin; the
-// block rests on it, turned with it. `surface` goes into the block's collision.
-std::string slope_world(const std::string &surface, unsigned slope_bitmask = 0xffff) {
+// block rests on it, turned with it. `surface` goes into the block's collision; the geometries
+// are boxes unless given.
+std::string slope_world(const std::string &surface, unsigned slope_bitmask = 0xffff,
+                        std::string slope_geometry = kSlopeBox, std::string block_geometry = "") {
+  if (block_geometry.empty())
+    block_geometry = fmt::format("<box><size>{0} {0} {0}</size></box>", kSide);
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(kSlope, Vec3::UnitY()).toRotationMatrix();
   const Vec3 slope_centre = turn * Vec3(0, 0, -0.05), block = turn * Vec3(0, 0, kSide / 2);
   const double m = 1.0, i = m * kSide * kSide / 6.0;
@@ -30,14 +37,13 @@ std::string slope_world(const std::string &surface, unsigned slope_bitmask = 0xf
       "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\">\n  <world name=\"slope\">\n"
       "    <gravity>0 0 {0}</gravity>\n"
       "    <model name=\"slope\"><static>true</static><pose>{1} {2} {3} 0 {4} 0</pose>\n"
-      "      <link name=\"l\"><collision name=\"top\"><geometry><box><size>4 1 0.1</size></box>"
+      "      <link name=\"l\"><collision name=\"top\"><geometry>{11}"
       "</geometry><surface><contact><collide_bitmask>{5}</collide_bitmask></contact></surface>"
       "</collision></link>\n    </model>\n"
       "    <model name=\"block\"><pose>{6} {7} {8} 0 {4} 0</pose>\n"
       "      <link name=\"link\"><inertial><mass>{9}</mass><inertia><ixx>{10}</ixx><iyy>{10}</iyy>"
       "<izz>{10}</izz></inertia></inertial>\n"
-      "        <collision name=\"shape\"><geometry><box><size>{11} {11} {11}</size></box>"
-      "</geometry>{12}</collision>\n"
+      "        <collision name=\"shape\"><geometry>{12}</geometry>{13}</collision>\n"
       "      </link>\n    </model>\n"
       "    <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
       "      <particle_radius>0.01</particle_radius>\n"
@@ -45,7 +51,7 @@ std::string slope_world(const std::string &surface, unsigned slope_bitmask = 0xf
       "0.04</max></block></fluid>\n"
       "    </plugin>\n  </world>\n</sdf>\n",
       -kGravity, slope_centre.x(), slope_centre.y(), slope_centre.z(), kSlope, slope_bitmask,
-      block.x(), block.y(), block.z(), m, i, kSide, surface);
+      block.x(), block.y(), block.z(), m, i, slope_geometry, block_geometry, surface);
 }
 
 std::string friction(double mu) {
@@ -81,6 +87,26 @@ TEST(RigidWorld, SlidesWithCoulombsAccelerationBelowTheFrictionAngle) {
   EXPECT_NEAR(measured, expected, 0.03 * expected);
 }
 
+// tests/meshes/cube.obj, the unit cube, scaled by `scale`.
+std::string cube_mesh(const Vec3 &scale) {
+  return fmt::format(
+      "<mesh><uri>file://{}/tests/meshes/cube.obj</uri><scale>{} {} {}</scale></mesh>",
+      HYDROLINK_SOURCE_DIR, scale.x(), scale.y(), scale.z());
+}
+
+TEST(RigidWorld, MirroredMeshesSlideAsTheBoxesTheyDescribe) {
+  constexpr double kMu = 0.2, kTime = 0.5;
+  const Vec3 box = displacement(slope_world(friction(kMu)), "slope_box", kTime);
+  const Vec3 mirrored =
+      displacement(slope_world(friction(kMu), 0xffff, cube_mesh(Vec3(-4, 1, -0.1)),
+                               cube_mesh(Vec3(-kSide, kSide, kSide))),
+                   "slope_mirrored", kTime);
+  std::printf("  %.4f m down the slope as boxes, %.4f m as mirrored meshes\n", box.norm(),
+              mirrored.norm());
+  EXPECT_NEAR(mirrored.norm(), box.norm(), 0.02 * box.norm());
+  EXPECT_NEAR(mirrored.z(), box.z(), 0.02 * std::abs(box.z()));
+}
+
 TEST(RigidWorld, HoldsAboveTheFrictionAngle) {
   constexpr double kMu = 0.5;  // tan 20 degrees = 0.364
   const Vec3 d = displacement(slope_world(friction(kMu)), "slope_hold", 0.5);
@@ -90,12 +116,16 @@ TEST(RigidWorld, HoldsAboveTheFrictionAngle) {
 
 TEST(RigidWorld, FallsThroughASlopeWhoseBitmaskSharesNoBit) {
   constexpr double kTime = 0.2;
-  const Vec3 d = displacement(
-      slope_world("<surface><contact><collide_bitmask>1</collide_bitmask></contact></surface>", 2),
-      "slope_bitmask", kTime);
   const double free_fall = 0.5 * kGravity * kTime * kTime;
-  std::printf("  fell %.4f m in %.1f s (free fall %.4f m)\n", -d.z(), kTime, free_fall);
-  EXPECT_NEAR(-d.z(), free_fall, 0.01 * free_fall);
+  for (const std::string &block : {std::string(), cube_mesh(Vec3::Constant(kSide))}) {
+    const Vec3 d = displacement(
+        slope_world("<surface><contact><collide_bitmask>1</collide_bitmask></contact></surface>", 2,
+                    kSlopeBox, block),
+        "slope_bitmask", kTime);
+    std::printf("  %s block fell %.4f m in %.1f s (free fall %.4f m)\n",
+                block.empty() ? "box" : "mesh", -d.z(), kTime, free_fall);
+    EXPECT_NEAR(-d.z(), free_fall, 0.01 * free_fall);
+  }
 }
 
 }  // namespace

@@ -15,10 +15,9 @@ class Mesh;
 namespace hydrolink::scene {
 
 // The file as ign-common loaded it: unscaled, owned by the process-wide MeshManager, which
-// caches it by absolute path until the process ends (the rigid engine hands this object to
-// DART). `path` is a plain file path; URIs are resolved by the caller. Throws InputError
-// ("PATH: reason") for a missing file, an extension ign-common does not read (it reads .stl,
-// .obj and .dae) or a file it fails to parse.
+// caches it by absolute path until the process ends. `path` is a plain file path; URIs are
+// resolved by the caller. Throws InputError ("PATH: reason") for a missing file, an extension
+// ign-common does not read (it reads .stl, .obj and .dae) or a file it fails to parse.
 const ignition::common::Mesh &load_common_mesh(const std::string &path);
 
 // The file's triangles, every submesh merged, each vertex scaled per axis (SDF <scale>), with

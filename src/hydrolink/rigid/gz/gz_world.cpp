@@ -2,9 +2,11 @@
 
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/rigid/gz/compiled_sdf.hpp"
-#include "hydrolink/scene/mesh_file.hpp"
 
 #include <fmt/format.h>
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/ShapeNode.hpp>
+#include <dart/dynamics/Skeleton.hpp>
 #include <ignition/common/Console.hh>
 #include <ignition/common/Mesh.hh>
 #include <ignition/common/SubMesh.hh>
@@ -15,6 +17,7 @@
 #include <ignition/physics/Joint.hh>
 #include <ignition/physics/Link.hh>
 #include <ignition/physics/RequestEngine.hh>
+#include <ignition/physics/Shape.hh>
 #include <ignition/physics/config.hh>
 #include <ignition/physics/dartsim/World.hh>
 #include <ignition/physics/mesh/MeshShape.hh>
@@ -25,6 +28,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace hydrolink::rigid {
@@ -37,7 +41,7 @@ using Features =
                      gzp::GetLinkFromModel, gzp::GetJointFromModel, gzp::LinkFrameSemantics,
                      gzp::AddLinkExternalForceTorque, gzp::GetBasicJointState,
                      gzp::SetBasicJointState, gzp::mesh::AttachMeshShapeFeature,
-                     gzp::dartsim::RetrieveWorld>;
+                     gzp::CollisionFilterMaskFeature, gzp::dartsim::RetrieveWorld>;
 using Engine = gzp::Engine3dPtr<Features>;
 using World = gzp::World3dPtr<Features>;
 using Link = gzp::Link3dPtr<Features>;
@@ -46,19 +50,20 @@ using Joint = gzp::Joint3dPtr<Features>;
 constexpr const char *kPluginFile = "libignition-physics5-dartsim-plugin.so";
 constexpr const char *kPluginName = "ignition::physics::dartsim::Plugin";
 
-// DART's mesh shape reads a normal for every vertex (meshes without them, such as OBJ files
-// without `vn`, crash it): a copy whose submeshes all have recalculated normals.
-std::unique_ptr<ignition::common::Mesh> with_normals(const ignition::common::Mesh &mesh) {
-  auto out = std::make_unique<ignition::common::Mesh>();
-  out->SetName(mesh.Name());
-  for (unsigned int k = 0; k < mesh.SubMeshCount(); ++k) {
-    ignition::common::SubMesh sub(*mesh.SubMeshByIndex(k).lock());
-    if (sub.NormalCount() != sub.VertexCount()) {
-      while (sub.NormalCount() < sub.VertexCount()) sub.AddNormal(0, 0, 0);
-      sub.RecalculateNormals();
-    }
-    out->AddSubMesh(sub);
+// The surface the fluid also sees (scaled, welded, facing outward) as the mesh DART collides
+// with, at scale 1: DART refuses a negative scale (an assertion), and its mesh shape reads a
+// normal for every vertex (meshes without them, such as OBJ files without `vn`, crash it).
+std::unique_ptr<ignition::common::Mesh> dart_mesh(const scene::TriangleMesh &surface) {
+  ignition::common::SubMesh sub;
+  for (const Vec3 &v : surface.vertices) {
+    sub.AddVertex(v.x(), v.y(), v.z());
+    sub.AddNormal(0, 0, 0);
   }
+  for (const auto &t : surface.triangles)
+    for (std::uint32_t i : t) sub.AddIndex(i);
+  sub.RecalculateNormals();
+  auto out = std::make_unique<ignition::common::Mesh>();
+  out->AddSubMesh(sub);
   return out;
 }
 
@@ -111,9 +116,7 @@ class GzWorld final : public RigidWorld {
   // DART's state between steps: every skeleton's generalised positions and velocities (the
   // accelerations, forces and commands a step leaves are cleared or recomputed by the next),
   // and the clocks. Positions are DART's own coordinates, so they go back without the round
-  // trip through poses that gz-physics's setters would take. Read and set one number at a
-  // time: an Eigen::VectorXd allocated in libdart must not be freed here, where -march=native
-  // gives Eigen another allocator alignment.
+  // trip through poses that gz-physics's setters would take.
   std::vector<double> save_state() const override {
     const dart::simulation::WorldPtr dart = world_->GetDartsimWorld();
     std::vector<double> out{time_, dart->getTime()};
@@ -177,7 +180,8 @@ class GzWorld final : public RigidWorld {
       Link link = find_link(model_of(config, l.model), gz::link_name(k), l.location);
       links_.push_back(link);
       com_.push_back(l.center_of_mass);
-      for (const scene::Collision &c : l.collisions) attach_mesh(link, c, c.pose);
+      for (const scene::Collision &c : l.collisions)
+        attach_mesh(link, model_of(config, l.model), gz::link_name(k), c);
     }
     for (std::size_t k = 0; k < config.joints.size(); ++k) {
       const scene::Joint &j = config.joints[k];
@@ -190,7 +194,8 @@ class GzWorld final : public RigidWorld {
       joints_.push_back(joint);
     }
     const Link ground = find_link(gz::kStaticModel, gz::kStaticLink, config.file);
-    for (const scene::Collision &c : config.static_collisions) attach_mesh(ground, c, c.pose);
+    for (const scene::Collision &c : config.static_collisions)
+      attach_mesh(ground, gz::kStaticModel, gz::kStaticLink, c);
   }
 
   static std::string model_of(const scene::WorldConfig &config, const std::string &name) {
@@ -208,13 +213,33 @@ class GzWorld final : public RigidWorld {
     return link;
   }
 
-  // dartsim builds every collision from SDF but meshes; those are attached here.
-  void attach_mesh(const Link &link, const scene::Collision &c, const Eigen::Isometry3d &pose) {
+  // dartsim builds every collision from SDF but meshes; those are attached here, to link `name`
+  // of model `model`, with their <surface> set as dartsim sets it for the others.
+  void attach_mesh(const Link &link, const std::string &model, const std::string &name,
+                   const scene::Collision &c) {
     const auto *mesh = std::get_if<scene::Mesh>(&c.shape);
     if (!mesh) return;
-    meshes_.push_back(with_normals(scene::load_common_mesh(mesh->file)));
-    if (!link->AttachMeshShape(c.name, *meshes_.back(), pose, mesh->scale))
+    meshes_.push_back(dart_mesh(*mesh->surface));
+    auto shape = link->AttachMeshShape(c.name, *meshes_.back(), c.pose, Eigen::Vector3d::Ones());
+    if (!shape)
       throw InputError(fmt::format("{}: dartsim could not attach mesh {}", c.location, mesh->file));
+    shape->SetCollisionFilterMask(static_cast<std::uint16_t>(c.surface.collide_bitmask));
+    dart::dynamics::BodyNode *body =
+        world_->GetDartsimWorld()->getSkeleton(model)->getBodyNode(name);
+    set_surface(*body->getShapeNode(body->getNumShapeNodes() - 1), c.surface);
+  }
+
+  static void set_surface(dart::dynamics::ShapeNode &node, const scene::Surface &s) {
+    auto *aspect = node.getDynamicsAspect(true);  // dartsim may attach meshes without one
+    aspect->setPrimaryFrictionCoeff(s.mu);
+    aspect->setSecondaryFrictionCoeff(s.mu2);
+    aspect->setPrimarySlipCompliance(s.slip1);
+    aspect->setSecondarySlipCompliance(s.slip2);
+    aspect->setRestitutionCoeff(s.restitution);
+    if (s.fdir1 != Vec3::Zero()) {
+      aspect->setFirstFrictionDirection(s.fdir1);
+      aspect->setFirstFrictionDirectionFrame(&node);
+    }
   }
 
   double step_;
