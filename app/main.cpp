@@ -6,6 +6,7 @@
 #include "hydrolink/driver/progress.hpp"
 #include "hydrolink/driver/run.hpp"
 #include "hydrolink/input_error.hpp"
+#include "hydrolink/io/output_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 #include "hydrolink/sph/time_step.hpp"
 #include "info.hpp"
@@ -30,6 +31,7 @@ namespace {
 
 constexpr int kBadInput = 2;
 constexpr int kDiverged = 3;
+constexpr int kOutputFailed = 4;
 
 // Set by SIGINT / SIGTERM; the run stops at the end of its current step. A lock-free atomic is
 // what a signal handler may touch.
@@ -180,6 +182,9 @@ int main(int argc, char **argv) {
   } catch (const hydrolink::sph::DivergenceError &e) {
     fmt::print(stderr, "\nerror: {}\n", e.what());
     return kDiverged;
+  } catch (const hydrolink::io::OutputError &e) {
+    fmt::print(stderr, "\nerror: cannot write the output: {}\n", e.what());
+    return kOutputFailed;
   } catch (const std::exception &e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;

@@ -132,6 +132,11 @@ add_test(NAME cli.determinism_moving_body
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
                  ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 0.2)
 set_tests_properties(cli.determinism_moving_body PROPERTIES LABELS unit TIMEOUT 600)
+# A full disk stops a run with exit code 4 and no partial file.
+add_test(NAME cli.full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
+set_tests_properties(cli.full_disk PROPERTIES LABELS unit TIMEOUT 180 SKIP_RETURN_CODE 77
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 # SIGKILL during a run leaves only whole frames.
 add_test(NAME cli.kill_mid_write
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_mid_write.sh ${_cli_bin}

@@ -1,13 +1,19 @@
 // The files `hydrolink run` writes: legacy binary VTK frames parsed back byte by byte,
-// frames.csv and summary.json.
+// frames.csv and summary.json; and what a file that cannot be written leaves (nothing partial).
+#include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/csv_file.hpp"
+#include "hydrolink/io/output_error.hpp"
 #include "validation_support.hpp"
 #include "vtk_reader.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -145,6 +151,74 @@ TEST(Output, BgeoOnlyFramesAreListedAndSized) {
   EXPECT_EQ(rows, 2);
   EXPECT_FALSE(fs::exists(out / "fluid" / "fluid_000000.vtk"));
   fs::remove_all(out);
+}
+
+// Files may grow to `bytes` while it lives (RLIMIT_FSIZE, writes past it fail with EFBIG), as
+// on a disk with that much room.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &saved_);
+    rlimit limit = saved_;
+    limit.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit() { setrlimit(RLIMIT_FSIZE, &saved_); }
+
+ private:
+  rlimit saved_{};
+};
+
+fs::path scratch(const std::string &name) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("hydrolink_{}_{}", name, getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Output, ACsvFileThatCannotGrowKeepsWholeRowsAndSaysWhy) {
+  const fs::path dir = scratch("csv_limit");
+  const std::string row = "0.125,12345,0.5\n";  // 16 bytes
+  std::string message;
+  std::size_t rows = 0;
+  {
+    FileSizeLimit limit(100);
+    io::CsvFile csv(dir / "rows.csv", "time,id,value");
+    try {
+      for (; rows < 100; ++rows) csv.append(row + row);  // two rows per append
+    } catch (const io::OutputError &e) {
+      message = e.what();
+    }
+  }
+  std::printf("  %zu appends of 2 rows before the limit; file %ju bytes; \"%s\"\n", rows,
+              fs::file_size(dir / "rows.csv"), message.c_str());
+  EXPECT_NE(message.find("rows.csv: File too large"), std::string::npos);
+  EXPECT_EQ(fs::file_size(dir / "rows.csv"), 14 + rows * 2 * row.size());  // header, whole rows
+  EXPECT_EQ(rows, 2u);  // 14 + 2 * 32 = 78 bytes fit in 100; 110 do not
+  fs::remove_all(dir);
+}
+
+TEST(Output, AFileThatCannotBeWrittenLeavesNoPartialFile) {
+  const fs::path dir = scratch("atomic_limit");
+  std::string message;
+  {
+    FileSizeLimit limit(1000);
+    io::write_atomically(dir / "small.txt", [](std::ostream &out) { out << "fits\n"; });
+    try {
+      io::write_atomically(dir / "large.bin",
+                           [](std::ostream &out) { out << std::string(100000, 'x'); });
+    } catch (const io::OutputError &e) {
+      message = e.what();
+    }
+  }
+  std::vector<std::string> left;
+  for (const auto &f : fs::directory_iterator(dir)) left.push_back(f.path().filename().string());
+  std::printf("  \"%s\"; left: %s\n", message.c_str(),
+              fmt::format("{}", fmt::join(left, ", ")).c_str());
+  EXPECT_NE(message.find("large.bin: File too large"), std::string::npos);
+  EXPECT_EQ(left, std::vector<std::string>{"small.txt"});
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -178,7 +178,7 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   w.begin(kRunPosition);
   w.put(position.frames), w.put(position.impulse_sums), w.put(position.interval);
   const std::string bytes = w.finish();
-  std::filesystem::create_directories(file.parent_path());
+  io::create_output_directories(file.parent_path());
   io::write_atomically(file, [&](std::ostream &out) { out.write(bytes.data(), bytes.size()); });
 }
 

@@ -1,18 +1,33 @@
 #include "hydrolink/io/csv_file.hpp"
 
-#include <stdexcept>
+#include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/output_error.hpp"
+
+#include <cerrno>
+#include <string>
+#include <system_error>
 
 namespace hydrolink::io {
 
 CsvFile::CsvFile(const std::filesystem::path &path, std::string_view header)
-    : out_(path, std::ios::trunc) {
-  if (!out_) throw std::runtime_error("cannot write " + path.string());
+    : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
+  if (!out_) throw OutputError(path.string() + ": " + last_write_error());
   append(std::string(header) + "\n");
 }
 
 void CsvFile::append(std::string_view rows) {
+  errno = 0;
   out_.write(rows.data(), static_cast<std::streamsize>(rows.size()));
   out_.flush();
+  if (out_) {
+    size_ += rows.size();
+    return;
+  }
+  const std::string reason = last_write_error();
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::resize_file(path_, size_, ignored);
+  throw OutputError(path_.string() + ": " + reason);
 }
 
 }  // namespace hydrolink::io

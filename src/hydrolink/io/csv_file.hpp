@@ -2,6 +2,7 @@
 // flushed at once, so a reader (or a run killed mid-write) sees whole rows of whole frames.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -10,12 +11,16 @@ namespace hydrolink::io {
 
 class CsvFile {
  public:
-  // Throws std::runtime_error when the file cannot be written.
+  // Throws OutputError ("PATH: reason") when the file cannot be written.
   CsvFile(const std::filesystem::path &path, std::string_view header);
-  void append(std::string_view rows);  // whole lines, each ending in '\n'
+  // Whole lines, each ending in '\n'. Throws OutputError when they cannot all be written, with
+  // the file cut back to the rows before them.
+  void append(std::string_view rows);
 
  private:
+  std::filesystem::path path_;
   std::ofstream out_;
+  std::uintmax_t size_ = 0;  // bytes of whole rows in the file
 };
 
 }  // namespace hydrolink::io

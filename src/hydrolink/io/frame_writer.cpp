@@ -1,6 +1,7 @@
 #include "hydrolink/io/frame_writer.hpp"
 
 #include "hydrolink/boundary/shape_mesh.hpp"
+#include "hydrolink/io/atomic_file.hpp"
 #include "hydrolink/io/bgeo.hpp"
 #include "hydrolink/io/vtk.hpp"
 
@@ -12,8 +13,8 @@ namespace hydrolink::io {
 namespace {
 
 std::filesystem::path prepared(const std::filesystem::path &out) {
-  std::filesystem::create_directories(out / "fluid");
-  std::filesystem::create_directories(out / "bodies");
+  create_output_directories(out / "fluid");
+  create_output_directories(out / "bodies");
   return out;
 }
 
