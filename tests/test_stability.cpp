@@ -8,6 +8,8 @@
 // after 0.3 s, printed, is 0.04-0.2 m/s: the fluid creeps along the tank's edges, where single
 // Akinci layers read light (docs/reliability.md). Walls half a support thick blow up in the
 // first step (the energy check catches it); they are left out until that is fixed.
+// And a dam break at each radius, every parameter at its default: a column of water at the end
+// of a long closed tank collapses, runs up the far wall to the lid and back, and stays inside.
 #include "body_worlds.hpp"
 #include "hydrolink/sph/solvers/jacobi.hpp"
 
@@ -123,6 +125,62 @@ INSTANTIATE_TEST_SUITE_P(
       std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(ch); }, '_');
       return n;
     });
+
+// Dam break: a column `n` diameters high and wide (and n / 2 deep) at one end of a closed tank
+// 4 n long and 2 n high, walls and lid one support thick.
+class DamBreak : public ::testing::TestWithParam<double> {};
+
+TEST_P(DamBreak, StaysInsideItsTank) {
+  const double r = GetParam(), d = 2.0 * r;
+  constexpr int n = 16;
+  const double a = n * d, lx = 4.0 * a, ly = 0.5 * a, h = 2.0 * a, w = 4.0 * r;
+  const std::string text = fmt::format(
+      "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"dam\">\n"
+      "<gravity>0 0 -9.81</gravity>\n"
+      "<model name=\"tank\"><static>true</static><link name=\"walls\">\n{}</link></model>\n"
+      "<plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
+      "<particle_radius>{}</particle_radius>\n"
+      "<fluid name=\"water\"><block><min>0 0 0</min><max>{} {} {}</max></block></fluid>\n"
+      "</plugin></world></sdf>\n",
+      testing::open_tank_walls(lx, ly, h, w) +
+          testing::box_collision("lid", lx / 2, ly / 2, h + w / 2, lx + 2 * w, ly + 2 * w, w),
+      r, a, ly, a);
+  const std::string label = fmt::format("dam_break_r{}mm", r * 1e3);
+  const scene::WorldConfig config = testing::load_text_world(text, label);
+  auto world = driver::build_world(config);
+  const double g = config.gravity.norm();
+  // Dimensionless time t sqrt(g / a) = 6: the front has hit the far wall (at about 2.5 to 3) and
+  // the water has run up it and back.
+  const double end = 6.0 * std::sqrt(a / g);
+  double deepest = 1e9, highest = 0.0, fastest = 0.0, front = 0.0;
+  auto observe = [&](const driver::World &w, const sph::StepStats &) {
+    const auto &p = w.fluid.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Eigen::Vector3d x = p.x[i].cast<double>();
+      deepest = std::min({deepest, x.x(), lx - x.x(), x.y(), ly - x.y(), x.z()});
+      highest = std::max(highest, x.z());
+      fastest = std::max(fastest, static_cast<double>(p.v[i].norm()));
+      front = std::max(front, x.x());
+    }
+  };
+  testing::run_in_memory(*world, end, observe);
+  // The front of a dam break runs at about 2 sqrt(g a) (Ritter); a blow-up passes twice that.
+  const double bound = 4.0 * std::sqrt(g * a);
+  std::printf(
+      "  %s: %zu particles, %.2f s: fastest %.3f m/s (bound %.3f), highest centre %.3f m (lid at "
+      "%.3f m), front reached x = %.3f m of %.3f, deepest centre %.2f mm into a wall\n",
+      label.c_str(), world->fluid.particles().size(), end, fastest, bound, highest, h, front, lx,
+      -1e3 * deepest);
+  EXPECT_GT(front, lx - 2.0 * d);  // it reached the far wall
+  EXPECT_GT(deepest, -r);
+  EXPECT_LT(highest, h + r);
+  EXPECT_LT(fastest, bound);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachRadius, DamBreak, ::testing::Values(0.0025, 0.005, 0.01, 0.025),
+                         [](const ::testing::TestParamInfo<double> &info) {
+                           return fmt::format("r{}um", static_cast<int>(info.param * 1e6));
+                         });
 
 }  // namespace
 }  // namespace hydrolink
