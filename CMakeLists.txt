@@ -51,6 +51,8 @@ add_library(hydrolink_core STATIC
   src/hydrolink/scene/particle_budget.cpp
   src/hydrolink/scene/sdf_element.cpp
   src/hydrolink/scene/mesh_file.cpp
+  src/hydrolink/scene/shape_geometry.cpp
+  src/hydrolink/scene/fluid_shape.cpp
   src/hydrolink/boundary/sampling.cpp
   src/hydrolink/boundary/mesh_shape.cpp
   src/hydrolink/boundary/static_boundary.cpp

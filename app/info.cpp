@@ -105,8 +105,10 @@ void print_info(std::ostream &out, const driver::World &world) {
   fmt::print(out, "  end_time              {} s\n", c.end_time);
   fmt::print(out, "  output rate           {} frames/s\n", c.output.rate);
   for (const scene::FluidPhase &f : c.fluids)
-    fmt::print(out, "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s, {} block(s)\n",
-               f.name, f.density(), f.viscosity(), f.blocks.size());
+    fmt::print(out,
+               "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s, {} block(s), {} "
+               "shape(s)\n",
+               f.name, f.density(), f.viscosity(), f.blocks.size(), f.shapes.size());
   fmt::print(out, "static collisions       {}\n", c.static_collisions.size());
   for (std::size_t k = 0; k < c.static_collisions.size(); ++k) {
     const scene::Collision &col = c.static_collisions[k];

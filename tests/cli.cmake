@@ -96,7 +96,7 @@ _cli_test(cli.until_negative 2 stderr "--until: must be a positive number, got -
           ${_cli_bin} run ${_cli_worlds}/tiny_tank.sdf --until -1 --out ${_cli_tmp}/neg --quiet)
 # --max-particles overrides the world's limit, both ways.
 _cli_test(cli.max_particles_lowered 2 stderr
-          "--max-particles: <max_particles>: the fluid blocks hold 2000 particles" --
+          "--max-particles: <max_particles>: the fluid blocks and shapes hold up to 2000 particles" --
           ${_cli_bin} info ${_cli_worlds}/tiny_tank.sdf --max-particles 1999)
 _cli_test(cli.max_particles_raised 0 stdout "fluid particles +2000" --
           ${_cli_bin} info ${_cli_bad}/too_many_particles.sdf --max-particles 2000)

@@ -700,7 +700,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
       }
     }
   }
-  EXPECT_EQ(count, 26);
+  EXPECT_EQ(count, 30);
   // And the list covers the folder.
   int files = 0;
   for (const auto &f : fs::directory_iterator(dir)) files += f.path().extension() == ".sdf";

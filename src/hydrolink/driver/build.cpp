@@ -1,9 +1,9 @@
 #include "hydrolink/driver/build.hpp"
 
 #include "hydrolink/boundary/sampling.hpp"
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/rigid/factory.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
-#include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
 
@@ -14,9 +14,12 @@ namespace hydrolink::driver {
 namespace {
 
 // Fills each block with particles on a cubic lattice of spacing 2 r, the outer ones a radius
-// inside the block's faces. Masses make the lattice's SPH density exactly the rest density, so
-// a block starts at rest whatever the kernel.
-sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
+// inside the block's faces, and each shape with the points of the same lattice over its bounding
+// box that lie inside it: their cells hold the shape's volume (a lattice aligned with a box's
+// faces fills it as the block of that box), and the outermost sit a radius inside its surface
+// on average. Masses make the lattice's SPH density exactly the rest density, so a fluid starts
+// at rest whatever the kernel.
+sph::FluidParticles fill_fluids(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
                                 double radius) {
   sph::FluidParticles p;
   const double d = 2.0 * radius;
@@ -24,16 +27,24 @@ sph::FluidParticles fill_blocks(const scene::WorldConfig &config, const sph::Any
   for (std::size_t phase = 0; phase < config.fluids.size(); ++phase) {
     const scene::FluidPhase &fluid = config.fluids[phase];
     const auto mass = static_cast<float>(fluid.density() * volume);
-    for (const scene::Block &b : fluid.blocks) {
+    // Adds the lattice points of `b` that `keep` accepts, moving at the block's velocity.
+    auto fill = [&](const scene::Block &b, const auto &keep) {
       const Eigen::Vector3i n = scene::lattice_points(b, d).cast<int>();
       for (int i = 0; i < n.x(); ++i)
         for (int j = 0; j < n.y(); ++j)
           for (int k = 0; k < n.z(); ++k) {
-            const Vec3 x =
-                b.min + Vec3(radius + i * d, radius + j * d, radius + k * d);
+            const Vec3 x = b.min + Vec3(radius + i * d, radius + j * d, radius + k * d);
+            if (!keep(x)) continue;
             p.add(x.cast<float>(), mass, static_cast<float>(fluid.density()),
                   static_cast<float>(fluid.viscosity()), static_cast<std::uint8_t>(phase));
+            p.v.back() = b.velocity.cast<float>();
           }
+    };
+    for (const scene::Block &b : fluid.blocks) fill(b, [](const Vec3 &) { return true; });
+    for (const scene::FluidShape &s : fluid.shapes) {
+      const boundary::ShapeDistance distance(s.shape);
+      const scene::Pose to_local = s.pose.inverse();
+      fill(s.bounds, [&](const Vec3 &x) { return distance(to_local * x, d) < 0.0; });
     }
   }
   return p;
@@ -87,7 +98,7 @@ sph::Simulation make_simulation(const scene::WorldConfig &config, sph::FluidMode
 std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
   const double r = config.particle_radius();
-  sph::FluidParticles particles = fill_blocks(config, model.kernel, r);
+  sph::FluidParticles particles = fill_fluids(config, model.kernel, r);
   const std::size_t removed_by_walls = remove_overlaps(particles, config.static_collisions, r);
   const std::size_t removed_by_links = remove_overlaps(particles, link_collisions(config.links), r);
   if (particles.size() == 0)
@@ -96,24 +107,24 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                     "particle_radius = {} m on every axis and not inside a collision)",
                     config.file, 2.0 * r));
   if (config.links.size() >= std::numeric_limits<std::uint16_t>::max())
-    throw InputError(fmt::format("{}: {} moving links, at most {} are supported",
-                                        config.file, config.links.size(),
-                                        std::numeric_limits<std::uint16_t>::max() - 1));
+    throw InputError(fmt::format("{}: {} moving links, at most {} are supported", config.file,
+                                 config.links.size(),
+                                 std::numeric_limits<std::uint16_t>::max() - 1));
   const double spacing = kBoundarySpacing * 2.0 * r;
   boundary::BoundarySet boundary(
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel));
   control::Controllers controllers(config);
   std::unique_ptr<rigid::RigidWorld> rigid = rigid::make_rigid_world(config);
-  auto world =
-      std::unique_ptr<World>(new World{config,
-                                       std::move(boundary),
-                                       make_simulation(config, std::move(model), std::move(particles)),
-                                       std::move(rigid),
-                                       std::move(controllers),
-                                       {},
-                                       removed_by_walls,
-                                       removed_by_links});
+  auto world = std::unique_ptr<World>(
+      new World{config,
+                std::move(boundary),
+                make_simulation(config, std::move(model), std::move(particles)),
+                std::move(rigid),
+                std::move(controllers),
+                {},
+                removed_by_walls,
+                removed_by_links});
   // Boundaries in place before the first step, for `info` and the first frame.
   if (world->rigid) {
     world->rigid->read_links(world->exchange.links);

@@ -5,6 +5,8 @@
 #include "hydrolink/scene/mesh_file.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
+#include "hydrolink/scene/shape_geometry.hpp"
+#include "hydrolink/scene/fluid_shape.hpp"
 
 #include <sdf/Box.hh>
 #include <sdf/Capsule.hh>
@@ -384,55 +386,30 @@ class SceneReader {
     out.pose = resolve_pose(collision, file_);
     out.location = where(collision.Element(), file_);
     out.surface = read_surface(collision.Element(), what);
-    const auto require = [&](bool ok, const sdf::ElementPtr &elem, const std::string &message) {
-      if (!ok) fail_at(elem, file_, what + ": " + message);
-    };
     switch (geom.Type()) {
-      case sdf::GeometryType::BOX: {
-        const Vec3 size = to_eigen(geom.BoxShape()->Size());
-        require(size.allFinite() && (size.array() > 0).all(), geom.BoxShape()->Element(),
-                "size must be positive on every axis");
-        out.shape = Box{size};
+      case sdf::GeometryType::BOX:
+        out.shape = Box{to_eigen(geom.BoxShape()->Size())};
         break;
-      }
-      case sdf::GeometryType::SPHERE: {
-        const double r = geom.SphereShape()->Radius();
-        require(std::isfinite(r) && r > 0, geom.SphereShape()->Element(),
-                "radius must be positive");
-        out.shape = Sphere{r};
+      case sdf::GeometryType::SPHERE:
+        out.shape = Sphere{geom.SphereShape()->Radius()};
         break;
-      }
-      case sdf::GeometryType::CYLINDER: {
-        const double r = geom.CylinderShape()->Radius(), len = geom.CylinderShape()->Length();
-        require(std::isfinite(r) && r > 0 && std::isfinite(len) && len > 0,
-                geom.CylinderShape()->Element(), "radius and length must be positive");
-        out.shape = Cylinder{r, len};
+      case sdf::GeometryType::CYLINDER:
+        out.shape = Cylinder{geom.CylinderShape()->Radius(), geom.CylinderShape()->Length()};
         break;
-      }
-      case sdf::GeometryType::CAPSULE: {
-        const double r = geom.CapsuleShape()->Radius(), len = geom.CapsuleShape()->Length();
-        require(std::isfinite(r) && r > 0 && std::isfinite(len) && len >= 0,
-                geom.CapsuleShape()->Element(), "radius must be positive and length >= 0");
-        out.shape = Capsule{r, len};
+      case sdf::GeometryType::CAPSULE:
+        out.shape = Capsule{geom.CapsuleShape()->Radius(), geom.CapsuleShape()->Length()};
         break;
-      }
-      case sdf::GeometryType::ELLIPSOID: {
-        const Vec3 radii = to_eigen(geom.EllipsoidShape()->Radii());
-        require(radii.allFinite() && (radii.array() > 0).all(), geom.EllipsoidShape()->Element(),
-                "radii must be positive");
-        out.shape = Ellipsoid{radii};
+      case sdf::GeometryType::ELLIPSOID:
+        out.shape = Ellipsoid{to_eigen(geom.EllipsoidShape()->Radii())};
         break;
-      }
-      case sdf::GeometryType::PLANE: {
-        require(!moving, geom.PlaneShape()->Element(),
-                "a plane is infinite and cannot belong to a moving model (make the model static)");
+      case sdf::GeometryType::PLANE:
+        if (moving)
+          fail_at(geom.PlaneShape()->Element(), file_,
+                  what + ": a plane is infinite and cannot belong to a moving model (make the "
+                         "model static)");
         // <size> is ignored on purpose: planes are infinite for us.
-        const Vec3 normal = to_eigen(geom.PlaneShape()->Normal());
-        require(normal.allFinite() && normal.norm() > 0, geom.PlaneShape()->Element(),
-                "normal must be a non-zero vector");
-        out.shape = Plane{normal.normalized()};
+        out.shape = Plane{to_eigen(geom.PlaneShape()->Normal())};
         break;
-      }
       case sdf::GeometryType::MESH:
         out.shape = read_mesh(*geom.MeshShape(), what);
         break;
@@ -452,6 +429,9 @@ class SceneReader {
                          : "<" + kind + "> collisions are not supported"));
       }
     }
+    if (const auto why = dimension_error(out.shape))
+      fail_at(geom.Element()->GetFirstElement(), file_, what + ": " + *why);
+    if (auto *plane = std::get_if<Plane>(&out.shape)) plane->normal.normalize();
     return out;
   }
 
@@ -497,7 +477,7 @@ class SceneReader {
     };
     if (!mesh.Submesh().empty()) fail("<submesh> is not supported: the whole file is used");
     Mesh out;
-    out.file = resolve_uri(uri, mesh.FilePath().empty() ? file_ : mesh.FilePath());
+    out.file = resolve_mesh_uri(uri, mesh.FilePath().empty() ? file_ : mesh.FilePath());
     if (out.file.empty())
       fail(uri.starts_with("model://") ? "not found (model:// URIs are looked up in SDF_PATH)"
                                        : "no such file");
@@ -508,17 +488,6 @@ class SceneReader {
       fail(e.what());
     }
     return out;
-  }
-
-  // file:// and plain paths relative to the SDF file that names them; model:// through
-  // sdformat's URI paths (SDF_PATH). Empty when not found.
-  static std::string resolve_uri(const std::string &uri, const std::string &sdf_file) {
-    namespace fs = std::filesystem;
-    if (uri.starts_with("model://")) return sdf::findFile(uri, false, false);
-    const std::string path = uri.starts_with("file://") ? uri.substr(7) : uri;
-    const fs::path p =
-        fs::path(path).is_absolute() ? fs::path(path) : fs::path(sdf_file).parent_path() / path;
-    return fs::exists(p) ? p.lexically_normal().string() : std::string();
   }
 
   const std::string &file_;
@@ -549,7 +518,7 @@ void read_parameters(const PluginElement &parent, const std::vector<Parameter> &
 
 Block read_block(const PluginElement &b) {
   b.expect_attributes({});
-  b.expect_children({"min", "max"});
+  b.expect_children({"min", "max", "velocity"});
   const auto min = b.child("min"), max = b.child("max");
   if (!min) b.fail_missing("min");
   if (!max) b.fail_missing("max");
@@ -558,6 +527,7 @@ Block read_block(const PluginElement &b) {
     b.fail("min must be < max on every axis, got min '" + min->text() + "', max '" + max->text() +
            "'");
   }
+  block.velocity = read_velocity(b);
   block.location = b.where();
   return block;
 }
@@ -569,7 +539,7 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
     const std::vector<Parameter> material(std::begin(sph::kMaterialParameters),
                                           std::end(sph::kMaterialParameters));
     const std::vector<std::string_view> single = names_of(material);
-    const std::string_view repeatable[] = {"block"};
+    const std::string_view repeatable[] = {"block", "shape"};
     f.expect_children(single, repeatable);
     FluidPhase phase;
     const auto name = f.attribute("name");
@@ -582,7 +552,9 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
     phase.name = *name;
     read_parameters(f, material, phase.material);
     for (const auto &b : f.children("block")) phase.blocks.push_back(read_block(b));
-    if (phase.blocks.empty()) f.fail("fluid '" + phase.name + "' needs at least one <block>");
+    for (const auto &s : f.children("shape")) phase.shapes.push_back(read_fluid_shape(s));
+    if (phase.blocks.empty() && phase.shapes.empty())
+      f.fail("fluid '" + phase.name + "' needs at least one <block> or <shape>");
     config.fluids.push_back(std::move(phase));
   }
   if (config.fluids.empty()) plugin.fail_missing("fluid");

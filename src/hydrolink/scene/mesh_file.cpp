@@ -12,6 +12,7 @@
 #include <ignition/common/Mesh.hh>
 #include <ignition/common/MeshManager.hh>
 #include <ignition/common/SubMesh.hh>
+#include <sdf/SDFImpl.hh>
 
 #include <algorithm>
 #include <array>
@@ -263,6 +264,15 @@ std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string &path, cons
   check_closed(*mesh, path);
   orient_outward(*mesh, path);
   return mesh;
+}
+
+std::string resolve_mesh_uri(const std::string &uri, const std::string &sdf_file) {
+  namespace fs = std::filesystem;
+  if (uri.starts_with("model://")) return sdf::findFile(uri, false, false);
+  const std::string path = uri.starts_with("file://") ? uri.substr(7) : uri;
+  const fs::path p =
+      fs::path(path).is_absolute() ? fs::path(path) : fs::path(sdf_file).parent_path() / path;
+  return fs::exists(p) ? p.lexically_normal().string() : std::string();
 }
 
 }  // namespace hydrolink::scene

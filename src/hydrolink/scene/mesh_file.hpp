@@ -27,4 +27,8 @@ const ignition::common::Mesh &load_common_mesh(const std::string &path);
 // volume. A mesh that faces inward throughout (as after a negative scale) is turned outward.
 std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string &path, const Vec3 &scale);
 
+// The file a mesh <uri> names: file:// and plain paths relative to the SDF file that names them,
+// model:// through sdformat's URI paths (SDF_PATH). Empty when not found.
+std::string resolve_mesh_uri(const std::string &uri, const std::string &sdf_file);
+
 }  // namespace hydrolink::scene

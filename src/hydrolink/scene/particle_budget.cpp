@@ -38,11 +38,14 @@ Vec3 lattice_points(const Block &block, double d) {
 void check_particle_budget(const WorldConfig &config) {
   const double radius = config.particle_radius();
   double count = 0.0;
-  for (const FluidPhase &fluid : config.fluids)
+  for (const FluidPhase &fluid : config.fluids) {
     for (const Block &b : fluid.blocks) count += lattice_points(b, 2.0 * radius).prod();
+    for (const FluidShape &s : fluid.shapes) count += lattice_points(s.bounds, 2.0 * radius).prod();
+  }
   const double bytes = count * kBytesPerParticle;
   const std::string holds = fmt::format(
-      "the fluid blocks hold {:.4g} particles at particle_radius {} m, about {:.3g} GB of memory",
+      "the fluid blocks and shapes hold up to {:.4g} particles at particle_radius {} m, about "
+      "{:.3g} GB of memory",
       count, radius, bytes / 1e9);
   if (count > static_cast<double>(config.max_particles)) {
     const bool given = !config.max_particles_location.empty();

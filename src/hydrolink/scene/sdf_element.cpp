@@ -2,6 +2,7 @@
 
 #include "hydrolink/input_error.hpp"
 
+#include <fmt/format.h>
 #include <sdf/Param.hh>
 
 #include <algorithm>
@@ -346,18 +347,31 @@ int PluginElement::to_int(const Range &range) const {
   return value;
 }
 
-Vec3 PluginElement::to_vec3() const {
+namespace {
+std::string count_word(std::size_t n) {
+  constexpr const char *kWords[] = {"no", "one", "two", "three", "four", "five", "six"};
+  return n < std::size(kWords) ? kWords[n] : std::to_string(n);
+}
+}  // namespace
+
+std::vector<double> PluginElement::to_numbers(std::string_view form) const {
   const std::string t = text();
-  const auto tokens = split_ws(t);
-  Vec3 v;
-  bool ok = tokens.size() == 3;
-  for (size_t k = 0; ok && k < 3; ++k) {
+  const auto tokens = split_ws(t), names = split_ws(form);
+  std::vector<double> out;
+  for (std::size_t k = 0; k < tokens.size() && tokens.size() == names.size(); ++k) {
     const auto value = parse_double(tokens[k]);
-    ok = value.has_value();
-    if (ok) v[static_cast<Eigen::Index>(k)] = *value;
+    if (!value) break;
+    out.push_back(*value);
   }
-  if (!ok) fail("expects three finite numbers \"x y z\", got '" + t + "'");
-  return v;
+  if (out.size() != names.size() || names.empty())
+    fail(fmt::format("expects {} finite numbers \"{}\", got '{}'", count_word(names.size()), form,
+                     t));
+  return out;
+}
+
+Vec3 PluginElement::to_vec3() const {
+  const std::vector<double> v = to_numbers("x y z");
+  return {v[0], v[1], v[2]};
 }
 
 void PluginElement::read_into(const Parameter &parameter, ParameterValues &values) const {

@@ -83,6 +83,8 @@ class PluginElement {
   int to_int() const;
   int to_int(const Range &range) const;
   Vec3 to_vec3() const;  // "x y z", finite
+  // As many finite numbers as `form` names, e.g. "x y z roll pitch yaw"; the error shows it.
+  std::vector<double> to_numbers(std::string_view form) const;
   // One of `names`; the error lists them.
   std::string to_choice(const std::vector<std::string_view> &names) const;
   // This element as the value of a declared parameter, checked against its kind and range.

@@ -140,13 +140,23 @@ struct ModelPlugin {
 
 struct Block {
   Vec3 min, max;
-  std::string location{};  // "FILE:LINE" of the <block>, for error messages
+  Vec3 velocity = Vec3::Zero();  // initial, m/s
+  std::string location{};        // "FILE:LINE" of the <block>, for error messages
+};
+
+// A <shape> of a fluid: the points of the block lattice over its world-aligned bounding box that
+// lie inside the geometry.
+struct FluidShape {
+  Pose pose = Pose::Identity();  // world frame
+  Shape shape;                   // any but a plane
+  Block bounds;                  // world-aligned box around it, with the velocity and location
 };
 
 struct FluidPhase {
   std::string name;
   ParameterValues material;  // for sph/material.hpp's table
   std::vector<Block> blocks;
+  std::vector<FluidShape> shapes;
 
   double density() const { return material.number(sph::kRestDensity); }           // kg/m^3
   double viscosity() const { return material.number(sph::kKinematicViscosity); }  // m^2/s
