@@ -24,7 +24,8 @@ void write_atomically(const std::filesystem::path &path,
         write(out);
       } catch (...) {
         out.close();
-        std::filesystem::remove(tmp);
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
         throw;
       }
       out.close();  // flushes; a full disk shows here at the latest

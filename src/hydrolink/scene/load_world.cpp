@@ -2,11 +2,11 @@
 
 #include "hydrolink/hash.hpp"
 #include "hydrolink/input_error.hpp"
+#include "hydrolink/scene/fluid_shape.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 #include "hydrolink/scene/shape_geometry.hpp"
-#include "hydrolink/scene/fluid_shape.hpp"
 
 #include <sdf/Box.hh>
 #include <sdf/Capsule.hh>
