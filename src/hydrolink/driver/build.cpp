@@ -1,9 +1,9 @@
 #include "hydrolink/driver/build.hpp"
 
 #include "hydrolink/boundary/sampling.hpp"
-#include "hydrolink/input_error.hpp"
 #include "hydrolink/rigid/factory.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
+#include "hydrolink/input_error.hpp"
 
 #include <fmt/format.h>
 
@@ -107,24 +107,24 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                     "particle_radius = {} m on every axis and not inside a collision)",
                     config.file, 2.0 * r));
   if (config.links.size() >= std::numeric_limits<std::uint16_t>::max())
-    throw InputError(fmt::format("{}: {} moving links, at most {} are supported", config.file,
-                                 config.links.size(),
-                                 std::numeric_limits<std::uint16_t>::max() - 1));
+    throw InputError(fmt::format("{}: {} moving links, at most {} are supported",
+                                        config.file, config.links.size(),
+                                        std::numeric_limits<std::uint16_t>::max() - 1));
   const double spacing = kBoundarySpacing * 2.0 * r;
   boundary::BoundarySet boundary(
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel));
   control::Controllers controllers(config);
   std::unique_ptr<rigid::RigidWorld> rigid = rigid::make_rigid_world(config);
-  auto world = std::unique_ptr<World>(
-      new World{config,
-                std::move(boundary),
-                make_simulation(config, std::move(model), std::move(particles)),
-                std::move(rigid),
-                std::move(controllers),
-                {},
-                removed_by_walls,
-                removed_by_links});
+  auto world =
+      std::unique_ptr<World>(new World{config,
+                                       std::move(boundary),
+                                       make_simulation(config, std::move(model), std::move(particles)),
+                                       std::move(rigid),
+                                       std::move(controllers),
+                                       {},
+                                       removed_by_walls,
+                                       removed_by_links});
   // Boundaries in place before the first step, for `info` and the first frame.
   if (world->rigid) {
     world->rigid->read_links(world->exchange.links);

@@ -93,10 +93,7 @@ FluidShape read_fluid_shape(const PluginElement &s) {
   FluidShape out;
   if (const auto pose = s.child("pose")) {
     const std::vector<double> p = pose->to_numbers("x y z roll pitch yaw");
-    const ignition::math::Pose3d q(p[0], p[1], p[2], p[3], p[4], p[5]);
-    out.pose.translation() = Vec3(q.Pos().X(), q.Pos().Y(), q.Pos().Z());
-    out.pose.linear() =
-        Eigen::Quaterniond(q.Rot().W(), q.Rot().X(), q.Rot().Y(), q.Rot().Z()).toRotationMatrix();
+    out.pose = to_eigen(ignition::math::Pose3d(p[0], p[1], p[2], p[3], p[4], p[5]));
   }
   const auto geometry = s.child("geometry");
   if (!geometry) s.fail_missing("geometry");

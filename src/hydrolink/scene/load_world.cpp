@@ -205,16 +205,6 @@ std::optional<int> line_of_named(const std::string &file, const std::string &tag
   throw InputError(text);
 }
 
-Vec3 to_eigen(const ignition::math::Vector3d &v) { return {v.X(), v.Y(), v.Z()}; }
-
-Pose to_eigen(const ignition::math::Pose3d &p) {
-  Pose out = Pose::Identity();
-  out.translation() = to_eigen(p.Pos());
-  out.linear() = Eigen::Quaterniond(p.Rot().W(), p.Rot().X(), p.Rot().Y(), p.Rot().Z())
-                     .normalized()
-                     .toRotationMatrix();
-  return out;
-}
 
 // Resolves to the object's default frame: the world for top-level models, the parent model for
 // nested models and links, the link for collisions (resolving straight to "world" fails in

@@ -347,6 +347,17 @@ int PluginElement::to_int(const Range &range) const {
   return value;
 }
 
+Vec3 to_eigen(const ignition::math::Vector3d &v) { return {v.X(), v.Y(), v.Z()}; }
+
+Pose to_eigen(const ignition::math::Pose3d &p) {
+  Pose out = Pose::Identity();
+  out.translation() = to_eigen(p.Pos());
+  out.linear() = Eigen::Quaterniond(p.Rot().W(), p.Rot().X(), p.Rot().Y(), p.Rot().Z())
+                     .normalized()
+                     .toRotationMatrix();
+  return out;
+}
+
 namespace {
 std::string count_word(std::size_t n) {
   constexpr const char *kWords[] = {"no", "one", "two", "three", "four", "five", "six"};

@@ -5,6 +5,8 @@
 #include "hydrolink/parameter.hpp"
 #include "hydrolink/scene/world_config.hpp"
 
+#include <ignition/math/Pose3.hh>
+#include <ignition/math/Vector3.hh>
 #include <sdf/Element.hh>
 
 #include <initializer_list>
@@ -47,6 +49,10 @@ std::optional<XmlNode> scan_xml(std::string_view text);
 }  // namespace detail
 
 // A custom element inside the plugin (or the plugin element itself), with its location.
+// sdformat's (ignition-math) vectors and poses as Eigen's.
+Vec3 to_eigen(const ignition::math::Vector3d &v);
+Pose to_eigen(const ignition::math::Pose3d &p);
+
 class PluginElement {
  public:
   // Wraps a <plugin> element of a loaded world; re-reads its file for the children's lines.
