@@ -64,6 +64,11 @@ add_library(hydrolink_core STATIC
   src/hydrolink/rigid/gz/compiled_sdf.cpp
   src/hydrolink/rigid/gz/gz_world.cpp
   src/hydrolink/coupling/exchange.cpp
+  src/hydrolink/control/joint_inertia.cpp
+  src/hydrolink/control/joint_plugin.cpp
+  src/hydrolink/control/joint_trajectory.cpp
+  src/hydrolink/control/joint_velocity.cpp
+  src/hydrolink/control/trajectory.cpp
   src/hydrolink/control/travelling_wave.cpp
   src/hydrolink/control/controllers.cpp
   src/hydrolink/sph/particles.cpp

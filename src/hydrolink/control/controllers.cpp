@@ -1,5 +1,8 @@
 #include "hydrolink/control/controllers.hpp"
 
+#include "hydrolink/control/joint_inertia.hpp"
+#include "hydrolink/control/joint_trajectory.hpp"
+#include "hydrolink/control/joint_velocity.hpp"
 #include "hydrolink/control/travelling_wave.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 
@@ -9,7 +12,7 @@
 namespace hydrolink::control {
 namespace {
 
-using Factory = std::unique_ptr<Controller> (*)(const scene::PluginElement &, int joints);
+using Factory = std::unique_ptr<Controller> (*)(const scene::PluginElement &, const ModelJoints &);
 
 struct Known {
   std::string_view name;
@@ -18,6 +21,8 @@ struct Known {
 
 constexpr Known kKnown[] = {
     {"hydrolink::TravellingWave", make_travelling_wave},
+    {"hydrolink::JointVelocity", make_joint_velocity},
+    {"hydrolink::JointTrajectory", make_joint_trajectory},
 };
 
 Factory factory_of(const scene::ModelPlugin &plugin) {
@@ -40,10 +45,14 @@ Controllers::Controllers(const scene::WorldConfig &config) {
       plugin.element->fail("model '" + plugin.model + "' already has a controller");
     models.push_back(plugin.model);
     Driven d;
+    ModelJoints model{{}, config.rigid_step};
     for (std::size_t j = 0; j < config.joints.size(); ++j)
-      if (config.joints[j].model == plugin.model && config.joints[j].dofs == 1)
+      if (config.joints[j].model == plugin.model && config.joints[j].dofs == 1) {
         d.joints.push_back(j);
-    d.controller = make(*plugin.element, static_cast<int>(d.joints.size()));
+        const scene::Joint &joint = config.joints[j];
+        model.joints.push_back({joint.name, joint.axes[0], effective_inertia(config, j)});
+      }
+    d.controller = make(*plugin.element, model);
     d.states.resize(d.joints.size());
     d.commands.resize(d.joints.size());
     driven_.push_back(std::move(d));

@@ -6,18 +6,7 @@
 namespace hydrolink::control {
 
 TravellingWave::TravellingWave(const TravellingWaveParams &params, int joints)
-    : p_(params), joints_(joints) {}
-
-double TravellingWave::ramp(double t) const {
-  if (t <= p_.start_time) return 0.0;
-  if (p_.ramp_time <= 0.0) return 1.0;
-  return std::min(1.0, (t - p_.start_time) / p_.ramp_time);
-}
-
-double TravellingWave::ramp_rate(double t) const {
-  const bool ramping = p_.ramp_time > 0.0 && t > p_.start_time && t < p_.start_time + p_.ramp_time;
-  return ramping ? 1.0 / p_.ramp_time : 0.0;
-}
+    : p_(params), ramp_{params.start_time, params.ramp_time}, joints_(joints) {}
 
 double TravellingWave::phase(int i, double t) const {
   constexpr double two_pi = 2.0 * std::numbers::pi;
@@ -25,13 +14,13 @@ double TravellingWave::phase(int i, double t) const {
 }
 
 double TravellingWave::target(int i, double t) const {
-  return ramp(t) * (p_.amplitude * std::sin(phase(i, t)) + p_.bias);
+  return ramp_.value(t) * (p_.amplitude * std::sin(phase(i, t)) + p_.bias);
 }
 
 double TravellingWave::target_rate(int i, double t) const {
   const double omega = 2.0 * std::numbers::pi * p_.frequency;
-  return ramp_rate(t) * (p_.amplitude * std::sin(phase(i, t)) + p_.bias) +
-         ramp(t) * p_.amplitude * omega * std::cos(phase(i, t));
+  return ramp_.rate(t) * (p_.amplitude * std::sin(phase(i, t)) + p_.bias) +
+         ramp_.value(t) * p_.amplitude * omega * std::cos(phase(i, t));
 }
 
 void TravellingWave::command(double time, std::span<const JointState> joints,
@@ -42,7 +31,8 @@ void TravellingWave::command(double time, std::span<const JointState> joints,
   }
 }
 
-std::unique_ptr<Controller> make_travelling_wave(const scene::PluginElement &element, int joints) {
+std::unique_ptr<Controller> make_travelling_wave(const scene::PluginElement &element,
+                                                 const ModelJoints &model) {
   element.expect_children(
       {"amplitude", "frequency", "wave_number", "bias", "start_time", "ramp_time", "kp", "kd"});
   TravellingWaveParams p;
@@ -58,9 +48,9 @@ std::unique_ptr<Controller> make_travelling_wave(const scene::PluginElement &ele
   read("ramp_time", p.ramp_time, kNonNegative);
   read("kp", p.gains.kp, kPositive);
   read("kd", p.gains.kd, kNonNegative);
-  if (joints == 0)
+  if (model.joints.empty())
     element.fail("the model has no revolute, continuous or prismatic joint to drive");
-  return std::make_unique<TravellingWave>(p, joints);
+  return std::make_unique<TravellingWave>(p, static_cast<int>(model.joints.size()));
 }
 
 }  // namespace hydrolink::control

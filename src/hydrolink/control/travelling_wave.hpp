@@ -35,16 +35,15 @@ class TravellingWave final : public Controller {
   double target_rate(int i, double t) const;
 
  private:
-  double ramp(double t) const;
-  double ramp_rate(double t) const;
   double phase(int i, double t) const;
 
   TravellingWaveParams p_;
+  Ramp ramp_;
   int joints_;
 };
 
-// Reads the <plugin name="hydrolink::TravellingWave"> element; `joints` is the number of joints
-// it drives (its model's one-degree-of-freedom joints).
-std::unique_ptr<Controller> make_travelling_wave(const scene::PluginElement &element, int joints);
+// Reads the <plugin name="hydrolink::TravellingWave"> element; it drives all of `model`'s joints.
+std::unique_ptr<Controller> make_travelling_wave(const scene::PluginElement &element,
+                                                 const ModelJoints &model);
 
 }  // namespace hydrolink::control
