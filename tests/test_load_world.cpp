@@ -1,4 +1,5 @@
 // load_world(): values, defaults and poses of valid worlds, and located errors for bad ones.
+#include "hydrolink/control/controllers.hpp"
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/scene/load_world.hpp"
 #include "hydrolink/sph/forces/xsph.hpp"
@@ -672,7 +673,8 @@ TEST(ScanXml, RecoversLinesPastCommentsCdataAndQuotedAttributes) {
   EXPECT_FALSE(detail::scan_xml("<a><b></a>").has_value());
 }
 
-// Every file in tests/worlds/bad must fail naming the element its README line gives.
+// Every file in tests/worlds/bad must fail naming the element its README line gives, in
+// load_world or in the controllers reading their plugin elements (build_world does both).
 TEST(BadWorlds, EachFailsNamingItsElement) {
   const fs::path dir = fs::path(HYDROLINK_SOURCE_DIR) / "tests" / "worlds" / "bad";
   std::ifstream readme(dir / "README.md");
@@ -686,7 +688,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
     const std::string path = (dir / m[1].str()).string();
     SCOPED_TRACE(path);
     try {
-      load_world(path);
+      const control::Controllers controllers(load_world(path));
       ADD_FAILURE() << "no InputError";
     } catch (const InputError &e) {
       const std::string message = e.what();
@@ -700,7 +702,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
       }
     }
   }
-  EXPECT_EQ(count, 30);
+  EXPECT_EQ(count, 33);
   // And the list covers the folder.
   int files = 0;
   for (const auto &f : fs::directory_iterator(dir)) files += f.path().extension() == ".sdf";
