@@ -69,8 +69,12 @@ void print_moving_models(std::ostream &out, const driver::World &world) {
     fmt::print(out, "\n");
   }
   fmt::print(out, "controllers             {}\n", c.controllers.size());
-  for (const scene::ModelPlugin &p : c.controllers)
+  for (std::size_t k = 0; k < c.controllers.size(); ++k) {
+    const scene::ModelPlugin &p = c.controllers[k];
     fmt::print(out, "  model '{}': {} ({})\n", p.model, p.name, p.element->where());
+    if (const std::string derived = world.controllers.describe(k); !derived.empty())
+      fmt::print(out, "    {}\n", derived);
+  }
 }
 
 }  // namespace
@@ -102,6 +106,9 @@ void print_info(std::ostream &out, const driver::World &world) {
   std::string forces;
   for (const auto &f : world.fluid.forces()) forces += (forces.empty() ? "" : ", ") + std::string(f->name());
   fmt::print(out, "  forces                {}\n", forces.empty() ? "none" : forces);
+  for (const auto &f : world.fluid.forces())
+    if (const std::string derived = f->describe(); !derived.empty())
+      fmt::print(out, "  {}: {}\n", f->name(), derived);
   fmt::print(out, "  end_time              {} s\n", c.end_time);
   fmt::print(out, "  output rate           {} frames/s\n", c.output.rate);
   for (const scene::FluidPhase &f : c.fluids)

@@ -136,7 +136,7 @@ TEST(Trajectory, OneWaypointHoldsIt) {
 // --- Joint velocity -----------------------------------------------------------------------------
 
 TEST(JointVelocity, CommandIsAProportionalSpeedLoopOnTheRampedVelocity) {
-  control::JointVelocity c(control::Ramp{0.5, 0.2}, {{1, 2.0, 0.3}});
+  control::JointVelocity c(control::Ramp{0.5, 0.2}, {{"yaw", 1, 2.0, 0.3}});
   const std::vector<control::JointState> state{{0.0, 0.0}, {1.0, 0.4}};
   std::vector<control::JointCommand> out(2);
   c.command(0.3, state, out);  // before the start: hold still

@@ -32,6 +32,8 @@ class Controller {
   // time is that of the start of the rigid step.
   virtual void command(double time, std::span<const JointState> joints,
                        std::span<JointCommand> out) = 0;
+  // What the controller derived from its element (default gains), for `info`; empty: nothing.
+  virtual std::string describe() const { return {}; }
 };
 
 // What a controller's factory knows of the joints it may drive (its model's one-degree-of-freedom

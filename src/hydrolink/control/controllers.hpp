@@ -18,6 +18,8 @@ class Controllers {
   explicit Controllers(const scene::WorldConfig &config);
 
   bool empty() const { return driven_.empty(); }
+  // Controller k's (config.controllers[k]) Controller::describe().
+  std::string describe(std::size_t k) const { return driven_[k].controller->describe(); }
   // states[j] and out[j] belong to config.joints[j]. Joints no controller drives get effort 0
   // and no setpoint; every effort is bounded by its joint's effort limit.
   void command(double time, std::span<const JointState> states, std::span<JointCommand> out);

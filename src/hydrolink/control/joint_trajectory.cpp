@@ -39,6 +39,14 @@ void JointTrajectory::command(double time, std::span<const JointState> joints,
   }
 }
 
+std::string JointTrajectory::describe() const {
+  std::string out;
+  for (const TrajectoryDrive &d : drives_)
+    out += fmt::format("{}'{}': kp {}, kd {}", out.empty() ? "" : "; ", d.name,
+                       format_number(d.gains.kp), format_number(d.gains.kd));
+  return out;
+}
+
 std::unique_ptr<Controller> make_joint_trajectory(const scene::PluginElement &element,
                                                   const ModelJoints &model) {
   element.expect_children({"interpolation", "kp", "kd"}, {"joint"});
@@ -53,7 +61,7 @@ std::unique_ptr<Controller> make_joint_trajectory(const scene::PluginElement &el
     PdGains gains = default_pd_gains(joint.inertia, model.rigid_step);
     gains.kp = read_gain(element, n, "kp", kPositive).value_or(gains.kp);
     gains.kd = read_gain(element, n, "kd", kNonNegative).value_or(gains.kd);
-    drives.push_back({n.index, read_path(n, joint, interpolation), gains});
+    drives.push_back({joint.name, n.index, read_path(n, joint, interpolation), gains});
   }
   return std::make_unique<JointTrajectory>(std::move(drives));
 }

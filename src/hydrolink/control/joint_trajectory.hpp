@@ -13,6 +13,7 @@
 namespace hydrolink::control {
 
 struct TrajectoryDrive {
+  std::string name;
   int joint;  // index into the model's joints
   Trajectory path;
   PdGains gains;  // <kp>, <kd>; default control/joint_plugin.hpp's
@@ -24,6 +25,7 @@ class JointTrajectory final : public Controller {
   // Joints not driven get no effort.
   void command(double time, std::span<const JointState> joints,
                std::span<JointCommand> out) override;
+  std::string describe() const override;  // each joint's gains
 
  private:
   std::vector<TrajectoryDrive> drives_;

@@ -19,6 +19,14 @@ void JointVelocity::command(double time, std::span<const JointState> joints,
   }
 }
 
+std::string JointVelocity::describe() const {
+  std::string out;
+  for (const VelocityDrive &d : drives_)
+    out += fmt::format("{}'{}': velocity {}, kp {}", out.empty() ? "" : "; ", d.name,
+                       format_number(d.velocity), format_number(d.kp));
+  return out;
+}
+
 std::unique_ptr<Controller> make_joint_velocity(const scene::PluginElement &element,
                                                 const ModelJoints &model) {
   element.expect_children({"start_time", "ramp_time", "kp"}, {"joint"});
@@ -37,7 +45,7 @@ std::unique_ptr<Controller> make_joint_velocity(const scene::PluginElement &elem
                           joint.axis.max_velocity, joint.name));
     const double kp = read_gain(element, n, "kp", kPositive)
                           .value_or(default_velocity_gain(joint.inertia, model.rigid_step));
-    drives.push_back({n.index, velocity, kp});
+    drives.push_back({joint.name, n.index, velocity, kp});
   }
   return std::make_unique<JointVelocity>(ramp, std::move(drives));
 }

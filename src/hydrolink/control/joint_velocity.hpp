@@ -14,6 +14,7 @@
 namespace hydrolink::control {
 
 struct VelocityDrive {
+  std::string name;
   int joint;        // index into the model's joints
   double velocity;  // rad/s or m/s, <velocity>
   double kp;        // N m s/rad or N s/m, <kp>; default control/joint_plugin.hpp's
@@ -25,6 +26,7 @@ class JointVelocity final : public Controller {
   // Joints not driven get no effort.
   void command(double time, std::span<const JointState> joints,
                std::span<JointCommand> out) override;
+  std::string describe() const override;  // each joint's velocity and gain
 
  private:
   Ramp ramp_;  // <start_time> 0 s, <ramp_time> 0.2 s
