@@ -78,6 +78,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/model.cpp
   src/hydrolink/sph/stage.cpp
   src/hydrolink/sph/forces/registry.cpp
+  src/hydrolink/sph/forces/implicit_viscosity.cpp
   src/hydrolink/sph/forces/viscosity.cpp
   src/hydrolink/sph/forces/xsph.cpp
   src/hydrolink/sph/solvers/registry.cpp

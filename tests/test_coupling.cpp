@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 
 namespace hydrolink {
 namespace {
@@ -32,15 +33,20 @@ double fluid_mass(const driver::World &w) {
 
 // A box dropped into the tank from above the water: walls and body push the fluid hard. For
 // every registered pressure solver, with every registered force on, in water and in two fluids
-// of different density and viscosity (whose pair forces must cancel too): each stage's boundary
-// reaction must balance what it gave the fluid.
+// of different density and viscosity (whose pair forces must cancel too), and beside a paste
+// whose viscosity the implicit solve integrates: each stage's boundary reaction must balance
+// what it gave the fluid.
 TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
   TankSpec two_fluids;
   two_fluids.fluids =
       "<fluid name=\"oil\"><density>800</density><viscosity>1e-4</viscosity>"
       "<block><min>0 0 0</min><max>0.2 0.1 0.08</max></block></fluid>"
       "<fluid name=\"water\"><block><min>0 0.1 0</min><max>0.2 0.2 0.08</max></block></fluid>";
-  for (const TankSpec &tank : {TankSpec{}, two_fluids}) {
+  TankSpec paste = two_fluids;
+  paste.fluids.replace(paste.fluids.find("1e-4"), 4, "0.05");  // implicit (Viscosity::make)
+  const std::pair<const char *, TankSpec> tanks[] = {
+      {"water", {}}, {"oil beside water", two_fluids}, {"paste (implicit) beside water", paste}};
+  for (const auto &[label, tank] : tanks) {
     for (const sph::PressureSolverEntry &solver : sph::pressure_solvers()) {
       scene::WorldConfig config = testing::load_text_world(
           testing::tank_world(
@@ -71,8 +77,7 @@ TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
       std::printf(
           "  %s, %s: %ld steps: largest |dP - M g dt - sum J| / (|M g dt| + sum |J|) = %.2e; mean "
           "impulse scale %.3e N s\n",
-          tank.fluids.empty() ? "water" : "oil beside water", std::string(solver.name).c_str(),
-          steps, worst, typical / steps);
+          label, std::string(solver.name).c_str(), steps, worst, typical / steps);
       // Every velocity change is a float sum of ~50 terms per particle over a few thousand
       // particles: round-off of order 1e-6 of the impulses exchanged, far below any physical
       // effect.

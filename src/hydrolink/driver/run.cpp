@@ -86,6 +86,8 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["mean_divergence_iterations"] = double(t.divergence_iterations) / steps;
   j["unconverged_density_solves"] = t.density_unconverged;
   j["unconverged_divergence_solves"] = t.divergence_unconverged;
+  j["mean_viscosity_iterations"] = double(t.viscosity_iterations) / steps;
+  j["unconverged_viscosity_solves"] = t.viscosity_unconverged;
   nlohmann::ordered_json limits;
   for (std::size_t b = 0; b < sph::kTimeStepBounds; ++b)
     limits[sph::kTimeStepBoundNames[b]] = t.limited_by[b];
@@ -184,11 +186,13 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       ++totals.limited_by[static_cast<std::size_t>(s.limited_by)];
       totals.density_unconverged += !s.density_converged;
       totals.divergence_unconverged += !s.divergence_converged;
+      totals.viscosity_unconverged += !s.viscosity_converged;
       totals.sim_time = world.fluid.time();
       totals.density_error_sum += s.density_error;
       totals.density_error_max = std::max(totals.density_error_max, s.density_error);
       totals.density_iterations += s.density_iterations;
       totals.divergence_iterations += s.divergence_iterations;
+      totals.viscosity_iterations += s.viscosity_iterations;
       if (observer) observer(world, s);
       if (world.fluid.time() >= totals.frames / rate - eps) {
         write_frame();
@@ -209,6 +213,11 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
                "warning: {} density and {} divergence solves of {} steps stopped at "
                "max_iterations above their tolerance (see summary.json)\n",
                totals.density_unconverged, totals.divergence_unconverged, totals.steps);
+  if (totals.viscosity_unconverged > 0)
+    fmt::print(stderr,
+               "warning: {} implicit viscosity solves of {} steps stopped at "
+               "viscosity_max_iterations above viscosity_tolerance (see summary.json)\n",
+               totals.viscosity_unconverged, totals.steps);
   if (options.write_frames) write_summary(options.out / "summary.json", world, totals, divergence);
   if (failure) std::rethrow_exception(failure);
   return totals;

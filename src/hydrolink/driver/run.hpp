@@ -34,9 +34,10 @@ struct RunTotals {
   double output_time = 0.0;                                 // s spent writing frames
   double check_time = 0.0;  // s of wall_time spent in the divergence checks
   double density_error_sum = 0.0, density_error_max = 0.0;  // fractions, per-step averages
-  long long density_iterations = 0, divergence_iterations = 0;
-  // Steps whose density (divergence) solve stopped at max_iterations above its tolerance.
-  long long density_unconverged = 0, divergence_unconverged = 0;
+  long long density_iterations = 0, divergence_iterations = 0, viscosity_iterations = 0;
+  // Steps whose density (divergence, implicit viscosity) solve stopped at its iteration cap
+  // above its tolerance.
+  long long density_unconverged = 0, divergence_unconverged = 0, viscosity_unconverged = 0;
   // Steps whose length each bound of the time step stage decided (sph::TimeStepBound order).
   std::array<long long, sph::kTimeStepBounds> limited_by{};
   bool interrupted = false;

@@ -87,6 +87,8 @@ const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
     ctx.dt = choose_time_step(ctx, solver_->max_time_step(), static_cast<float>(max_dt), time_);
   });
   t.time(slot_.predict, [&] { predict_velocity(ctx); });
+  for (std::size_t k = 0; k < forces_.size(); ++k)
+    t.time(slot_.forces[k], [&] { forces_[k]->correct_velocity(ctx); });
   t.time(slot_.density_solve, [&] { solver_->solve_density(ctx); });
   t.time(slot_.boundary_reactions, [&] { sum_boundary_impulses(ctx); });
   t.time(slot_.advect, [&] { advect(ctx); });

@@ -34,6 +34,8 @@ struct StepStats {
   bool density_converged = true, divergence_converged = true;
   double density_error = 0.0;     // fraction, average, after the density solve
   double divergence_error = 0.0;  // fraction, average, after the divergence solve
+  int viscosity_iterations = 0;   // of the implicit viscosity solve
+  bool viscosity_converged = true;
 };
 
 struct StepContext {

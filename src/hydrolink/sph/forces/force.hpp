@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,6 +19,11 @@ class Force : public Stage {
   // Adds the force's acceleration to particles.a (integrated by the velocity prediction), or
   // changes particles.v directly (a velocity filter such as XSPH).
   virtual void apply(StepContext &ctx) = 0;
+  // After the velocity prediction, with this step's dt: where an implicit force solves for the
+  // new velocities (implicit viscosity).
+  virtual void correct_velocity(StepContext &) {}
+  // What the force derived from its parameters, for `info`; empty when nothing.
+  virtual std::string describe() const { return {}; }
 
  protected:
   using Stage::Stage;

@@ -1,36 +1,64 @@
 #include "hydrolink/sph/forces/viscosity.hpp"
 
+#include "hydrolink/sph/forces/morris_laplacian.hpp"
+#include "hydrolink/sph/time_step.hpp"
+
+#include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 
 namespace hydrolink::sph {
 namespace {
 
-constexpr float kDimensionFactor = 2.0f * (3 + 2);
+// Morris et al.'s explicit stability bound on nu dt / h^2, with h = 2r.
+constexpr float kExplicitLimit = 0.125f;
 
-// One pair's term without the dimension factor: nu/rho (v_ij . x_ij) / (|x_ij|^2 + eps) times
-// the pair's weighted kernel gradient factor (m_j or V_b folded in) times x_ij.
-inline Vec3f morris_term(float nu_over_rho, const Vec3f &dv, const Vec3f &r, float eps,
-                         float grad_factor) {
-  return (nu_over_rho * dv.dot(r) / (r.squaredNorm() + eps) * grad_factor) * r;
-}
-
-// nu_i / rho_i of the wall term: the boundary particle stands in for fluid of mass rho0_i V_b.
-inline float wall_viscosity(const FluidParticles &p, std::size_t i) {
-  return p.viscosity[i] * p.rest_density[i] / p.density[i];
+// The largest step choose_time_step can take: max_time_step, or the gravity bound below it.
+float largest_time_step(const FluidModel &m) {
+  float dt = m.max_time_step;
+  if (const float g = m.gravity.norm(); g > 0.0f)
+    dt = std::min(dt, kGravityStepFactor * std::sqrt(m.diameter() / g));
+  return dt;
 }
 
 }  // namespace
 
+std::vector<std::string_view> viscosity_method_names() { return {"auto", "explicit", "implicit"}; }
+
 std::unique_ptr<Force> Viscosity::make(const FluidModel &model, const FluidParticles &p) {
   if (std::all_of(p.viscosity.begin(), p.viscosity.end(), [](float nu) { return nu == 0.0f; }))
     return nullptr;
-  return std::make_unique<Viscosity>(model);
+  const float nu = *std::max_element(p.viscosity.begin(), p.viscosity.end());
+  const float dt = largest_time_step(model);
+  const float number = nu * dt / (model.diameter() * model.diameter());
+  const std::string method = model.parameters.choice(kMethod);
+  const std::string figures =
+      fmt::format("nu dt / (2r)^2 = {:.3g} at nu = {:.3g} m^2/s, dt = {:.3g} s", number, nu, dt);
+  if (method == "auto") {
+    const bool implicit = number > kExplicitLimit;
+    return std::make_unique<Viscosity>(
+        model, implicit,
+        fmt::format("{} (auto: {} {} {})", implicit ? "implicit" : "explicit", figures,
+                    implicit ? ">" : "<=", kExplicitLimit));
+  }
+  const bool implicit = method == "implicit";
+  std::string reason = fmt::format("{} (viscosity_method; {})", method, figures);
+  if (!implicit && number > kExplicitLimit)
+    reason += fmt::format(", above the explicit limit {}: expect it to diverge", kExplicitLimit);
+  return std::make_unique<Viscosity>(model, implicit, reason);
 }
 
-Viscosity::Viscosity(const FluidModel &model)
-    : epsilon_(0.01f * model.support() * model.support()) {}
+Viscosity::Viscosity(const FluidModel &model, bool implicit, std::string reason)
+    : Force(implicit ? 3 : 0),
+      epsilon_(0.01f * model.support() * model.support()),
+      reason_(std::move(reason)) {
+  if (implicit)
+    implicit_.emplace(epsilon_, static_cast<float>(model.parameters.number(kTolerance)),
+                      static_cast<int>(model.parameters.number(kMaxIterations)));
+}
 
 void Viscosity::apply(StepContext &ctx) {
+  if (implicit_) return;
   FluidParticles &p = ctx.particles;
   const float eps = epsilon_;
   const auto n = static_cast<std::int64_t>(p.size());
@@ -39,17 +67,29 @@ void Viscosity::apply(StepContext &ctx) {
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3f xi = p.x[i], vi = p.v[i];
     Vec3f a = Vec3f::Zero();
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
-      const float nu = 0.5f * (p.viscosity[i] + p.viscosity[q.j]);
-      const float rho = 0.5f * (p.density[i] + p.density[q.j]);
-      a += morris_term(nu / rho, vi - p.v[q.j], xi - p.x[q.j], eps, q.mass_grad_factor);
-    }
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
+      a += morris_term(pair_viscosity(p, i, q.j), vi - p.v[q.j], xi - p.x[q.j], eps,
+                       q.mass_grad_factor);
     const float wall = wall_viscosity(p, i);
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i))
       a += morris_term(wall, vi - ctx.boundary.velocity[q.b], xi - ctx.boundary.x[q.b], eps,
                        q.volume_grad_factor);
     p.a[i] += kDimensionFactor * a;
   }
+}
+
+void Viscosity::correct_velocity(StepContext &ctx) {
+  if (!implicit_) return;
+  const std::size_t n = ctx.particles.size();
+  std::vector<float> *components[3] = {&state(0, n), &state(1, n), &state(2, n)};
+  warm_start_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    warm_start_[i] = {(*components[0])[i], (*components[1])[i], (*components[2])[i]};
+  const ImplicitViscosityResult r = implicit_->solve(ctx, warm_start_, seen_velocity_);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) (*components[k])[i] = warm_start_[i][k];
+  ctx.stats.viscosity_iterations = r.iterations;
+  ctx.stats.viscosity_converged = r.converged;
 }
 
 void Viscosity::add_boundary_reaction(const StepContext &ctx,

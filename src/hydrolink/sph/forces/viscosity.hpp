@@ -7,31 +7,77 @@
 // with nu_ij and rho_ij the pair means, which makes the pair forces equal and opposite. Walls
 // enter with their boundary particles (v_b = 0 for static ones, mass rho0_i V_b), so the
 // viscous wall stress is no-slip in the SPH sense. The kinematic viscosity nu_i is each
-// fluid's <viscosity> (its material), so the force has no parameter of its own.
+// fluid's <viscosity> (its material).
+//
+// Two ways to integrate it, one for the whole world (a pair between two fluids must see one
+// method for its forces to stay equal and opposite):
+//  - explicit: the acceleration above, added before the time step is chosen. Stable while
+//    nu dt / (2r)^2 stays below about 0.125 (Morris et al. 1997, eq. (30) with h = 2r);
+//  - implicit: after the velocity prediction, the new velocities solved from the same
+//    Laplacian (implicit_viscosity.hpp, Weiler et al. 2018), stable at any viscosity.
+// `auto` picks implicit when the explicit term would be unstable at the largest step the time
+// step stage can take.
 #pragma once
 
 #include "hydrolink/sph/forces/force.hpp"
+#include "hydrolink/sph/forces/implicit_viscosity.hpp"
+
+#include <optional>
 
 namespace hydrolink::sph {
+
+std::vector<std::string_view> viscosity_method_names();
 
 class Viscosity final : public Force {
  public:
   static constexpr std::string_view kName = "viscosity";
   static constexpr std::string_view kDoc =
-      "Morris et al. (1997) viscosity with each fluid's `<viscosity>`; on when a fluid has one.";
-  static constexpr ParameterTable kTable{};
+      "Morris et al. (1997) viscosity with each fluid's `<viscosity>`; on when a fluid has one. "
+      "Explicit, or implicit after Weiler et al. (2018).";
+  static constexpr Parameter kMethod{
+      "viscosity_method",
+      "",
+      0,
+      {},
+      "`explicit`, `implicit` (Weiler et al. 2018), or `auto`: implicit when nu dt / (2r)^2 "
+      "would exceed 0.125 at the largest time step; `info` says which and why.",
+      Parameter::Kind::choice,
+      &viscosity_method_names};
+  static constexpr Parameter kTolerance{
+      "viscosity_tolerance",
+      "",
+      1e-3,
+      {0, 1, true, true},
+      "Implicit viscosity: relative residual |b - A v| / |b| at which the solve stops."};
+  static constexpr Parameter kMaxIterations{
+      "viscosity_max_iterations",
+      "",
+      100,
+      {1, kInf, false, false},
+      "Implicit viscosity: iteration cap of each solve; solves stopped there above the tolerance "
+      "are counted in summary.json.",
+      Parameter::Kind::integer};
+  static constexpr Parameter kTable[] = {kMethod, kTolerance, kMaxIterations};
 
   static std::unique_ptr<Force> make(const FluidModel &model, const FluidParticles &particles);
-  explicit Viscosity(const FluidModel &model);
+  Viscosity(const FluidModel &model, bool implicit, std::string reason);
   std::string_view name() const override { return kName; }
+  std::string describe() const override { return reason_; }
+  // Explicit: adds the acceleration.
   void apply(StepContext &ctx) override;
-  // The viscous wall term m_i dt a_ib, with the velocities the force saw.
+  // Implicit: solves for the new velocities.
+  void correct_velocity(StepContext &ctx) override;
+  // The viscous wall term m_i dt a_ib, with the velocities the force saw (explicit) or solved
+  // for (implicit): exactly the momentum the walls gave the fluid.
   void add_boundary_reaction(const StepContext &ctx,
                              std::vector<BoundaryImpulse> &impulses) const override;
 
  private:
-  float epsilon_;  // 0.01 h^2 keeps the term finite for coincident particles
-  std::vector<Vec3f> seen_velocity_;  // the velocities of this step's apply
+  float epsilon_;       // 0.01 h^2 keeps the term finite for coincident particles
+  std::string reason_;  // which method, and why
+  std::optional<ImplicitViscosity> implicit_;
+  std::vector<Vec3f> seen_velocity_;  // the velocities of this step's wall term
+  std::vector<Vec3f> warm_start_;     // implicit: v - v* of the last step, in the state arrays
 };
 
 }  // namespace hydrolink::sph

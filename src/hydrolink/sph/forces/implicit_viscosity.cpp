@@ -1,0 +1,139 @@
+#include "hydrolink/sph/forces/implicit_viscosity.hpp"
+
+#include "hydrolink/sph/forces/morris_laplacian.hpp"
+#include "hydrolink/sph/parallel.hpp"
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+namespace hydrolink::sph {
+namespace {
+
+double dot(const std::vector<Vec3f> &a, const std::vector<Vec3f> &b) {
+  return deterministic_sum(a.size(), [&](std::size_t i) { return double(a[i].dot(b[i])); });
+}
+
+}  // namespace
+
+void ImplicitViscosity::build_rhs_and_preconditioner(const StepContext &ctx) {
+  const FluidParticles &p = ctx.particles;
+  const float dt = ctx.dt, eps = epsilon_;
+  const auto n = static_cast<std::int64_t>(p.size());
+  b_.resize(n);
+  inverse_diagonal_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i];
+    Eigen::Matrix3f diagonal = Eigen::Matrix3f::Zero();
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+      const Vec3f r = xi - p.x[q.j];
+      diagonal += morris_coefficient(pair_viscosity(p, i, q.j), r, eps, q.mass_grad_factor) *
+                  (r * r.transpose());
+    }
+    Vec3f wall_velocity_term = Vec3f::Zero();
+    const float wall = wall_viscosity(p, i);
+    for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
+      const Vec3f r = xi - ctx.boundary.x[q.b];
+      const float c = morris_coefficient(wall, r, eps, q.volume_grad_factor);
+      diagonal += c * (r * r.transpose());
+      wall_velocity_term += (c * ctx.boundary.velocity[q.b].dot(r)) * r;
+    }
+    // Row i of the system times m_i: m_i (v_i - dt sum c (v_i - v_j).x x) = m_i v*_i minus the
+    // known wall velocities' share.
+    b_[i] = p.mass[i] * (p.v[i] - dt * wall_velocity_term);
+    inverse_diagonal_[i] = (p.mass[i] * (Eigen::Matrix3f::Identity() - dt * diagonal)).inverse();
+  }
+}
+
+void ImplicitViscosity::multiply(const StepContext &ctx, const std::vector<Vec3f> &v,
+                                 std::vector<Vec3f> &y) const {
+  const FluidParticles &p = ctx.particles;
+  const float dt = ctx.dt, eps = epsilon_;
+  const auto n = static_cast<std::int64_t>(p.size());
+  y.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i], vi = v[i];
+    Vec3f a = Vec3f::Zero();
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+      const Vec3f r = xi - p.x[q.j];
+      a += (morris_coefficient(pair_viscosity(p, i, q.j), r, eps, q.mass_grad_factor) *
+            (vi - v[q.j]).dot(r)) *
+           r;
+    }
+    const float wall = wall_viscosity(p, i);
+    for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
+      const Vec3f r = xi - ctx.boundary.x[q.b];
+      a += (morris_coefficient(wall, r, eps, q.volume_grad_factor) * vi.dot(r)) * r;
+    }
+    y[i] = p.mass[i] * (vi - dt * a);
+  }
+}
+
+ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, std::vector<Vec3f> &warm_start,
+                                                 std::vector<Vec3f> &iterate) {
+  FluidParticles &p = ctx.particles;
+  const std::size_t n = p.size();
+  ImplicitViscosityResult result;
+  if (n == 0) return result;
+  build_rhs_and_preconditioner(ctx);
+  const double b_norm = std::sqrt(dot(b_, b_));
+  if (b_norm == 0.0) {  // everything at rest: v = 0 solves it exactly
+    std::fill(p.v.begin(), p.v.end(), Vec3f::Zero());
+    std::fill(warm_start.begin(), warm_start.end(), Vec3f::Zero());
+    iterate.assign(n, Vec3f::Zero());
+    return result;
+  }
+  // v starts from v* plus the last step's correction; r = b - A v.
+  std::vector<Vec3f> &v = warm_start;  // reused: v in the loop, v - v* at the end
+  predicted_.assign(p.v.begin(), p.v.end());
+  for (std::size_t i = 0; i < n; ++i) v[i] = predicted_[i] + warm_start[i];
+  multiply(ctx, v, q_);
+  r_.resize(n);
+  z_.resize(n);
+  d_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) r_[i] = b_[i] - q_[i];
+  const auto precondition = [&] {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) z_[i] = inverse_diagonal_[i] * r_[i];
+  };
+  precondition();
+  d_ = z_;
+  double rz = dot(r_, z_);
+  double residual = std::sqrt(dot(r_, r_)) / b_norm;
+  while (residual > tolerance_ && result.iterations < max_iterations_) {
+    multiply(ctx, d_, q_);
+    const double dq = dot(d_, q_);
+    if (!(dq > 0.0)) break;  // the direction lost its curvature in float: stop where we are
+    const auto alpha = static_cast<float>(rz / dq);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += alpha * d_[i];
+      r_[i] -= alpha * q_[i];
+    }
+    ++result.iterations;
+    residual = std::sqrt(dot(r_, r_)) / b_norm;
+    precondition();
+    const double rz_next = dot(r_, z_);
+    const auto beta = static_cast<float>(rz_next / rz);
+    rz = rz_next;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) d_[i] = z_[i] + beta * d_[i];
+  }
+  result.converged = residual <= tolerance_;
+  result.residual = residual;
+  // The iterate v meets the system to the tolerance, so M (v - v*) differs from dt M a(v) by the
+  // residual, momentum that no pair gave. v* + dt a(v) = v + (b - A v) / m_i has the momentum of
+  // the pair and wall terms at v exactly, as the explicit force has; the walls' reaction is taken
+  // at v too.
+  multiply(ctx, v, q_);
+  iterate.assign(v.begin(), v.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    p.v[i] = v[i] + (b_[i] - q_[i]) / p.mass[i];
+    v[i] -= predicted_[i];
+  }
+  return result;
+}
+
+}  // namespace hydrolink::sph
