@@ -132,6 +132,11 @@ add_test(NAME cli.determinism_moving_body
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
                  ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 0.2)
 set_tests_properties(cli.determinism_moving_body PROPERTIES LABELS unit TIMEOUT 600)
+# The implicit viscosity solve (conjugate gradients, fixed-block reductions) over several blocks.
+add_test(NAME cli.determinism_implicit_viscosity
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
+                 ${_cli_worlds}/viscous_tank.sdf 0.05)
+set_tests_properties(cli.determinism_implicit_viscosity PROPERTIES LABELS unit TIMEOUT 600)
 # A full disk stops a run with exit code 4 and no partial file.
 add_test(NAME cli.full_disk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
@@ -151,11 +156,18 @@ add_test(NAME cli.resume
                  ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf 0.4 0.25)
 set_tests_properties(cli.resume PROPERTIES LABELS validation TIMEOUT 600
                      ENVIRONMENT OMP_NUM_THREADS=1)
+# ... and for the implicit viscosity solve, whose warm start is in the checkpoint.
+add_test(NAME cli.resume_implicit_viscosity
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh ${_cli_bin}
+                 ${_cli_worlds}/viscous_tank.sdf ${_cli_worlds}/tiny_tank.sdf 0.1 0.05)
+set_tests_properties(cli.resume_implicit_viscosity PROPERTIES LABELS unit TIMEOUT 600
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 
-# Both run the simulation with several threads. With OpenMP's default (spinning) wait policy,
+# These run the simulation with several threads. With OpenMP's default (spinning) wait policy,
 # threads that wait at a barrier spin; when ctest -j runs other tests on the same cores, a run
 # can then take 20 times longer. Passive waiting changes no result, only the time.
 set_tests_properties(cli.diverge cli.determinism cli.determinism_moving_body
+                     cli.determinism_implicit_viscosity
                      PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # The parameter tables of docs/world-format.md are the declarations' (hydrolink parameters).
