@@ -2,9 +2,10 @@
 // SDF file: it builds after the file is gone, and what only the rigid engine reads comes
 // through, checked by physics. A block on a 20 degree slope slides with Coulomb's acceleration
 // g (sin a - mu cos a) when its <mu> is below tan a, holds when above, and falls through the
-// slope when their <collide_bitmask>s share no bit. Mesh collisions, whose surfaces the engine
-// sets apart from the others, slide and fall through as boxes do, also when a negative scale
-// mirrors them (on a link and as the static slope).
+// slope when their <collide_bitmask>s share no bit; its <mu> acts along <fdir1> and <mu2> across
+// it. Mesh collisions, whose surfaces the engine sets apart from the others, slide and fall
+// through as boxes do, also when a negative scale mirrors them (on a link and as the static
+// slope).
 #include "body_worlds.hpp"
 
 #include "hydrolink/rigid/factory.hpp"
@@ -112,6 +113,30 @@ TEST(RigidWorld, HoldsAboveTheFrictionAngle) {
   const Vec3 d = displacement(slope_world(friction(kMu)), "slope_hold", 0.5);
   std::printf("  mu %.2f: moved %.2e m in 0.5 s\n", kMu, d.norm());
   EXPECT_LT(d.norm(), 1e-3);
+}
+
+// Anisotropic friction, as the amphibot's passive wheels give its modules: <mu> acts along
+// <fdir1> (in the collision's frame), <mu2> across it. With mu = 0.1 along the block's x, which
+// points down the slope, and mu2 = 1 across, it slides with Coulomb's acceleration for 0.1; with
+// fdir1 turned to y the high friction is down the slope and it holds. gz-physics' dartsim
+// plugin passes <mu>, <mu2>, <fdir1>, <slip1>, <slip2> and the restitution to DART.
+TEST(RigidWorld, FrictionIsLowAlongFdir1AndHighAcrossIt) {
+  constexpr double kTime = 0.5;
+  const auto surface = [](const char *fdir1) {
+    return fmt::format(
+        "<surface><friction><ode><mu>0.1</mu><mu2>1.0</mu2><fdir1>{}</fdir1></ode></friction>"
+        "</surface>",
+        fdir1);
+  };
+  const Vec3 along = displacement(slope_world(surface("1 0 0")), "slope_along", kTime);
+  const Vec3 across = displacement(slope_world(surface("0 1 0")), "slope_across", kTime);
+  const double expected = kGravity * (std::sin(kSlope) - 0.1 * std::cos(kSlope));
+  const double measured = 2.0 * along.norm() / (kTime * kTime);
+  std::printf("  fdir1 down the slope: a = %.4f m/s^2 (Coulomb with mu 0.1: %.4f); fdir1 across "
+              "it: moved %.2e m in %.1f s\n",
+              measured, expected, across.norm(), kTime);
+  EXPECT_NEAR(measured, expected, 0.03 * expected);
+  EXPECT_LT(across.norm(), 1e-3);
 }
 
 TEST(RigidWorld, FallsThroughASlopeWhoseBitmaskSharesNoBit) {
