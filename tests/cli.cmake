@@ -79,6 +79,8 @@ _cli_test(cli.info_tiny_tank 0 stdout "fluid particles +2000 " --
           ${_cli_bin} info ${_cli_worlds}/tiny_tank.sdf)
 _cli_test(cli.info_dam_break_box 0 stdout "model 'box'" "link 'body': mass 0.896 kg" --
           ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/dam_break_box.sdf)
+_cli_test(cli.info_viscous_dam_break 0 stdout "viscosity: implicit .auto: nu dt" --
+          ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/viscous_dam_break.sdf)
 # A run publishing live topics finishes like any other (the topics: test_transport).
 _cli_test(cli.run_publishing 0 stderr "" --
           ${_cli_bin} run ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf --until 0.1 --publish 50
