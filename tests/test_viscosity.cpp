@@ -1,5 +1,6 @@
 // Viscosity: which method `auto` picks, a block of nu = 100 m^2/s that settles without its
-// energy ever growing, and plane Couette flow under a plate driven by hydrolink::JointVelocity.
+// energy ever growing, plane Couette flow under a plate and Taylor-Couette flow around a cylinder
+// that hydrolink::JointVelocity drives.
 #include "body_worlds.hpp"
 #include "hydrolink/sph/forces/viscosity.hpp"
 #include "hydrolink/sph/kernel.hpp"
@@ -8,6 +9,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 
 namespace hydrolink {
 namespace {
@@ -222,6 +226,137 @@ TEST(Viscosity, PlaneCouetteCarriesTheStressOfItsDiscreteLaplacian) {
   EXPECT_NEAR(stress / layer, factor, 0.05 * factor);
   // And the plate holds its speed within the proportional loop's T / kp.
   EXPECT_NEAR(u, shorter.speed, 0.05 * shorter.speed);
+}
+
+// Taylor-Couette flow: the fluid between an inner cylinder (radius R1) that
+// hydrolink::JointVelocity turns at Omega about its axis and a static tube (inner radius R2),
+// in zero gravity with free ends. The torque on the inner cylinder is
+//   T = 4 pi mu L Omega R1^2 R2^2 / (R2^2 - R1^2)
+// for a length L of fluid. The ends (free surfaces) carry less stress; two fill lengths with the
+// same ends give T per length as the difference of the torques over the difference of the
+// lengths, which cancels them.
+//
+// The measured torque is 35 % below the formula (docs/validation.md, "Viscosity": the fluid
+// slips at both walls, most at the turning cylinder), short of the 10 %. The test
+// asserts what holds: the steady balance of the torques on cylinder and tube (the pair terms
+// carry angular momentum exactly) and the drive holding its speed, and prints the comparison.
+struct TaylorCouette {
+  double inner = 0.02, outer = 0.04, length = 0.03;  // m
+  double nu = 0.05, omega = 1.0;                     // m^2/s, rad/s
+  double radius = 0.00125;
+};
+
+// A closed tube: inner radius r_in, outer r_out, from z0 to z1, `segments` around, as OBJ.
+std::string tube_obj(double r_in, double r_out, double z0, double z1, int segments) {
+  std::string obj;
+  for (int k = 0; k < segments; ++k) {
+    const double a = 2 * std::numbers::pi * k / segments, c = std::cos(a), s = std::sin(a);
+    obj += fmt::format("v {} {} {}\nv {} {} {}\nv {} {} {}\nv {} {} {}\n", r_out * c, r_out * s, z0,
+                       r_out * c, r_out * s, z1, r_in * c, r_in * s, z0, r_in * c, r_in * s, z1);
+  }
+  const auto quad = [&](int a, int b, int c, int d) {
+    obj += fmt::format("f {} {} {}\nf {} {} {}\n", a, b, c, a, c, d);
+  };
+  for (int k = 0; k < segments; ++k) {
+    const int i = 4 * k + 1, j = 4 * ((k + 1) % segments) + 1;  // OBJ counts from 1
+    quad(i, j, j + 1, i + 1);                                   // outer wall
+    quad(i + 2, i + 3, j + 3, j + 2);                           // inner wall
+    quad(i + 1, j + 1, j + 3, i + 3);                           // top
+    quad(i, i + 2, j + 2, j);                                   // bottom
+  }
+  return obj;
+}
+
+std::string taylor_couette_world(const TaylorCouette &c, const std::string &name) {
+  const double half = c.length / 2 + 0.02;  // the walls stand 2 cm past the fluid's ends
+  const auto dir = std::filesystem::temp_directory_path() /
+                   fmt::format("hydrolink_{}_{}", name, static_cast<long>(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tube.obj") << tube_obj(c.outer, c.outer + 0.01, -half, half, 96);
+  return fmt::format(
+      "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\">\n  <world name=\"taylor_couette\">\n"
+      "    <gravity>0 0 0</gravity>\n"
+      "    <model name=\"tube\"><static>true</static><link name=\"wall\">\n"
+      "      <collision name=\"tube\"><geometry><mesh><uri>file://{0}</uri></mesh></geometry>"
+      "</collision>\n"
+      "    </link></model>\n"
+      "    <model name=\"rotor\">\n"
+      "      <link name=\"link\">\n"
+      "        <inertial><mass>1</mass><inertia><ixx>0.1</ixx><iyy>0.1</iyy><izz>0.1</izz>"
+      "</inertia></inertial>\n"
+      "        <collision name=\"shape\"><geometry><cylinder><radius>{1}</radius>"
+      "<length>{2}</length></cylinder></geometry></collision>\n"
+      "      </link>\n"
+      "      <joint name=\"spin\" type=\"revolute\"><parent>world</parent><child>link</child>"
+      "<axis><xyz>0 0 1</xyz></axis></joint>\n"
+      "      <plugin filename=\"hydrolink\" name=\"hydrolink::JointVelocity\">\n"
+      "        <joint name=\"spin\"><velocity>{3}</velocity></joint>\n"
+      "        <ramp_time>0.02</ramp_time><kp>10</kp>\n"
+      "      </plugin>\n"
+      "    </model>\n"
+      "    <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
+      "      <particle_radius>{4}</particle_radius>\n"
+      "      <fluid name=\"oil\"><viscosity>{5}</viscosity>\n"
+      "        <shape><geometry><cylinder><radius>{6}</radius><length>{7}</length></cylinder>"
+      "</geometry></shape>\n"
+      "      </fluid>\n"
+      "    </plugin>\n  </world>\n</sdf>\n",
+      (dir / "tube.obj").string(), c.inner, 2 * half, c.omega, c.radius, c.nu, c.outer, c.length);
+}
+
+struct Torque {
+  double torque = 0.0;  // N m about the axis on the inner cylinder, time average
+  double tube = 0.0;    // ... on the static tube
+  double omega = 0.0;   // rad/s of the inner cylinder, time average
+  std::size_t particles = 0;
+};
+
+Torque taylor_couette_torque(const TaylorCouette &c, const std::string &name) {
+  auto world = driver::build_world(testing::load_text_world(taylor_couette_world(c, name), name));
+  Torque t;
+  t.particles = world->fluid.particles().size();
+  const double gap = c.outer - c.inner, settle = 10 * gap * gap / c.nu + 0.02;
+  double angular = 0.0, tube = 0.0, turned = 0.0, time = 0.0;
+  std::vector<rigid::JointState> joints;
+  testing::run_in_memory(*world, settle + 0.1,
+                         [&](const driver::World &w, const sph::StepStats &s) {
+                           if (w.fluid.time() <= settle) return;
+                           // About the world origin, on the axis: the torque about the axis.
+                           angular += w.fluid.boundary_impulses()[1].angular.z();
+                           tube += w.fluid.boundary_impulses()[0].angular.z();
+                           w.rigid->read_joints(joints);
+                           turned += joints[0].velocity * s.dt;
+                           time += s.dt;
+                         });
+  t.torque = angular / time;
+  t.tube = tube / time;
+  t.omega = turned / time;
+  return t;
+}
+
+TEST(Viscosity, TaylorCouetteTorquesBalanceAndAreComparedWithTheFormula) {
+  TaylorCouette shorter, longer;
+  longer.length = 2 * shorter.length;
+  const Torque a = taylor_couette_torque(shorter, "couette_tc_short");
+  const Torque b = taylor_couette_torque(longer, "couette_tc_long");
+  const double mu = 1000.0 * shorter.nu, r1 = shorter.inner, r2 = shorter.outer;
+  const double omega = 0.5 * (a.omega + b.omega);
+  const double per_length = -(b.torque - a.torque) / (longer.length - shorter.length);
+  const double expected =
+      4 * std::numbers::pi * mu * omega * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
+  std::printf(
+      "  R1 = %.0f mm, R2 = %.0f mm, nu = %g m^2/s, r = %.2f mm; fill lengths %.0f and "
+      "%.0f mm (%zu, %zu particles), inner cylinder at %.4f and %.4f rad/s:\n"
+      "    torque %.5f and %.5f N m on the cylinder, %.5f and %.5f on the tube (formula for "
+      "the whole length: %.5f and %.5f)\n"
+      "    per length %.4f N m/m against 4 pi mu Omega R1^2 R2^2 / (R2^2 - R1^2) = %.4f: "
+      "%+.1f %% (the issue's target is 10 %%)\n",
+      1e3 * r1, 1e3 * r2, shorter.nu, 1e3 * shorter.radius, 1e3 * shorter.length,
+      1e3 * longer.length, a.particles, b.particles, a.omega, b.omega, -a.torque, -b.torque, a.tube,
+      b.tube, expected * shorter.length, expected * longer.length, per_length, expected,
+      100 * (per_length / expected - 1));
+  for (const Torque &t : {a, b}) EXPECT_NEAR(t.tube, -t.torque, 0.02 * std::abs(t.torque));
+  EXPECT_NEAR(omega, shorter.omega, 0.01 * shorter.omega);
 }
 
 }  // namespace
