@@ -56,6 +56,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/boundary/sampling.cpp
   src/hydrolink/boundary/mesh_shape.cpp
   src/hydrolink/boundary/static_boundary.cpp
+  src/hydrolink/boundary/wall_friction.cpp
   src/hydrolink/boundary/wall_offset.cpp
   src/hydrolink/boundary/shape_mesh.cpp
   src/hydrolink/boundary/moving_boundary.cpp

@@ -92,14 +92,14 @@ TEST(Viscosity, AStiffPasteSettlesWithoutItsEnergyEverGrowing) {
 // drives at U along x. Once the profile has set in (after a few H^2 / nu) the stress is the
 // same across every plane: on the plate, on the floor, and mu du/dz in the layer.
 //
-// The Morris Laplacian's shear stress is the kernel's fourth moment over the neighbours, and on
-// the cubic lattice the fluid starts on and keeps in layered shear, at a support of two
-// spacings, that moment is 0.70 of the continuum's (Wendland C2: 0.58; three spacings: 0.94):
-// the discrete fluid carries lattice-aligned shear at 0.70 nu. The test asserts the measured
-// stress against that, computed below from the kernel, and prints how far the plate's drag is
-// from mu U A / H. Free edges lose stress (fewer neighbours); two footprints of different length
-// L, same width and edges, give the stress of the middle as the difference of the forces over the
-// difference of the areas.
+// With <wall_friction>no_slip (boundary/wall_friction.hpp) du/dz is U/H. But the Morris Laplacian's
+// shear stress is the kernel's fourth moment over the neighbours, and on the cubic lattice the
+// fluid starts on and keeps in layered shear, at a support of two spacings, that moment is 0.70
+// of the continuum's (Wendland C2: 0.58; three spacings: 0.94): the discrete fluid carries
+// lattice-aligned shear at 0.70 nu. The test asserts the measured stress against that, computed
+// below from the kernel, and prints how far the plate's drag is from mu U A / H. Free edges lose
+// stress (fewer neighbours); two footprints of different length L, same width and edges, give
+// the stress of the middle as the difference of the forces over the difference of the areas.
 struct Couette {
   double length = 0.05, width = 0.04, depth = 0.02;  // m
   double nu = 0.05, speed = 0.01;                    // m^2/s, m/s
@@ -130,7 +130,7 @@ std::string couette_world(const Couette &c) {
       "      </plugin>\n"
       "    </model>\n"
       "    <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
-      "      <particle_radius>{6}</particle_radius>\n"
+      "      <particle_radius>{6}</particle_radius><wall_friction>no_slip</wall_friction>\n"
       "      <fluid name=\"oil\"><viscosity>{7}</viscosity><block><min>0 0 0</min>"
       "<max>{8} {9} {10}</max></block></fluid>\n"
       "    </plugin>\n  </world>\n</sdf>\n",
@@ -222,7 +222,8 @@ TEST(Viscosity, PlaneCouetteCarriesTheStressOfItsDiscreteLaplacian) {
   // Steady: what the plate puts in, the floor takes out.
   EXPECT_NEAR(a.floor, -a.plate, 0.01 * std::abs(a.plate));
   EXPECT_NEAR(b.floor, -b.plate, 0.01 * std::abs(b.plate));
-  // The layer carries its discrete operator's stress.
+  // No slip at the walls, and the layer carries its discrete operator's stress.
+  EXPECT_NEAR(layer / (mu * u / shorter.depth), 1.0, 0.05);
   EXPECT_NEAR(stress / layer, factor, 0.05 * factor);
   // And the plate holds its speed within the proportional loop's T / kp.
   EXPECT_NEAR(u, shorter.speed, 0.05 * shorter.speed);
@@ -234,12 +235,13 @@ TEST(Viscosity, PlaneCouetteCarriesTheStressOfItsDiscreteLaplacian) {
 //   T = 4 pi mu L Omega R1^2 R2^2 / (R2^2 - R1^2)
 // for a length L of fluid. The ends (free surfaces) carry less stress; two fill lengths with the
 // same ends give T per length as the difference of the torques over the difference of the
-// lengths, which cancels them.
+// lengths, which cancels them. The walls are <wall_friction>no_slip.
 //
-// The measured torque is 35 % below the formula (docs/validation.md, "Viscosity": the fluid
-// slips at both walls, most at the turning cylinder), short of the 10 %. The test
-// asserts what holds: the steady balance of the torques on cylinder and tube (the pair terms
-// carry angular momentum exactly) and the drive holding its speed, and prints the comparison.
+// The torque falls short of the formula by 7 to 29 % depending on the resolution, not
+// converging (docs/validation.md, "Viscosity": the same shortfall of the Morris operator as in
+// plane Couette), so the 10 % is not asserted. The test asserts what holds: the steady
+// balance of the torques on cylinder and tube (the pair terms carry angular momentum exactly),
+// a torque proportional to the fluid's length, and the drive holding its speed under the load.
 struct TaylorCouette {
   double inner = 0.02, outer = 0.04, length = 0.03;  // m
   double nu = 0.05, omega = 1.0;                     // m^2/s, rad/s
@@ -295,7 +297,7 @@ std::string taylor_couette_world(const TaylorCouette &c, const std::string &name
       "      </plugin>\n"
       "    </model>\n"
       "    <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
-      "      <particle_radius>{4}</particle_radius>\n"
+      "      <particle_radius>{4}</particle_radius><wall_friction>no_slip</wall_friction>\n"
       "      <fluid name=\"oil\"><viscosity>{5}</viscosity>\n"
       "        <shape><geometry><cylinder><radius>{6}</radius><length>{7}</length></cylinder>"
       "</geometry></shape>\n"
@@ -334,7 +336,7 @@ Torque taylor_couette_torque(const TaylorCouette &c, const std::string &name) {
   return t;
 }
 
-TEST(Viscosity, TaylorCouetteTorquesBalanceAndAreComparedWithTheFormula) {
+TEST(Viscosity, TaylorCouetteTorquesBalanceAndGrowWithTheLength) {
   TaylorCouette shorter, longer;
   longer.length = 2 * shorter.length;
   const Torque a = taylor_couette_torque(shorter, "couette_tc_short");
@@ -356,6 +358,7 @@ TEST(Viscosity, TaylorCouetteTorquesBalanceAndAreComparedWithTheFormula) {
       b.tube, expected * shorter.length, expected * longer.length, per_length, expected,
       100 * (per_length / expected - 1));
   for (const Torque &t : {a, b}) EXPECT_NEAR(t.tube, -t.torque, 0.02 * std::abs(t.torque));
+  EXPECT_NEAR(b.torque, 2 * a.torque, 0.05 * std::abs(b.torque));  // the ends cancel
   EXPECT_NEAR(omega, shorter.omega, 0.01 * shorter.omega);
 }
 

@@ -1,6 +1,7 @@
 #include "hydrolink/driver/build.hpp"
 
 #include "hydrolink/boundary/sampling.hpp"
+#include "hydrolink/boundary/wall_friction.hpp"
 #include "hydrolink/rigid/factory.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
 #include "hydrolink/input_error.hpp"
@@ -111,6 +112,8 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                                         config.file, config.links.size(),
                                         std::numeric_limits<std::uint16_t>::max() - 1));
   const double spacing = kBoundarySpacing * 2.0 * r;
+  model.no_slip_scale =
+      static_cast<float>(boundary::wall_friction_scale(model.kernel, 2.0 * r, spacing));
   boundary::BoundarySet boundary(
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel));

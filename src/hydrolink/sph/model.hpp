@@ -22,6 +22,9 @@ struct FluidModel {
   float min_time_step = 1e-5f, max_time_step = 0.005f;  // s
   Vec3f gravity{0.0f, 0.0f, -9.81f};
   ParameterValues parameters;  // the values a world gives; stages fall back on their defaults
+  // Scale of the viscosity's wall term that makes walls no-slip (boundary/wall_friction.hpp);
+  // set by driver::build_world from the boundary lattice, used with <wall_friction>no_slip.
+  float no_slip_scale = 1.0f;
 
   float diameter() const { return 2.0f * particle_radius; }
   float support() const { return 4.0f * particle_radius; }

@@ -26,8 +26,11 @@ struct ImplicitViscosityResult {
 
 class ImplicitViscosity {
  public:
-  ImplicitViscosity(float epsilon, float tolerance, int max_iterations)
-      : epsilon_(epsilon), tolerance_(tolerance), max_iterations_(max_iterations) {}
+  ImplicitViscosity(float epsilon, float wall_friction, float tolerance, int max_iterations)
+      : epsilon_(epsilon),
+        wall_friction_(wall_friction),
+        tolerance_(tolerance),
+        max_iterations_(max_iterations) {}
 
   // Replaces ctx.particles.v (the predicted velocities) by v* + dt a(v), v the solution, which
   // goes to `iterate` (the velocities the walls' reaction is taken at). warm_start holds the
@@ -40,7 +43,8 @@ class ImplicitViscosity {
   void multiply(const StepContext &ctx, const std::vector<Vec3f> &v, std::vector<Vec3f> &y) const;
   void build_rhs_and_preconditioner(const StepContext &ctx);
 
-  float epsilon_;  // 0.01 h^2
+  float epsilon_;        // 0.01 h^2
+  float wall_friction_;  // FluidModel::wall_friction
   float tolerance_;
   int max_iterations_;
   // Scratch of the solve: the predicted velocities, right-hand side, residual, preconditioned

@@ -28,9 +28,10 @@ inline float pair_viscosity(const FluidParticles &p, std::size_t i, std::size_t 
   return (0.5f * (p.viscosity[i] + p.viscosity[j])) / (0.5f * (p.density[i] + p.density[j]));
 }
 
-// nu_i / rho_i of the wall term: the boundary particle stands in for fluid of mass rho0_i V_b.
-inline float wall_viscosity(const FluidParticles &p, std::size_t i) {
-  return p.viscosity[i] * p.rest_density[i] / p.density[i];
+// nu_i / rho_i of the wall term: the boundary particle stands in for fluid of mass rho0_i V_b,
+// its grip scaled by FluidModel::wall_friction.
+inline float wall_viscosity(const FluidParticles &p, std::size_t i, float wall_friction) {
+  return wall_friction * p.viscosity[i] * p.rest_density[i] / p.density[i];
 }
 
 }  // namespace hydrolink::sph

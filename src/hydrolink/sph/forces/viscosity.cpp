@@ -24,6 +24,7 @@ float largest_time_step(const FluidModel &m) {
 }  // namespace
 
 std::vector<std::string_view> viscosity_method_names() { return {"auto", "explicit", "implicit"}; }
+std::vector<std::string_view> wall_friction_names() { return {"plain", "no_slip"}; }
 
 std::unique_ptr<Force> Viscosity::make(const FluidModel &model, const FluidParticles &p) {
   if (std::all_of(p.viscosity.begin(), p.viscosity.end(), [](float nu) { return nu == 0.0f; }))
@@ -51,9 +52,14 @@ std::unique_ptr<Force> Viscosity::make(const FluidModel &model, const FluidParti
 Viscosity::Viscosity(const FluidModel &model, bool implicit, std::string reason)
     : Force(implicit ? 3 : 0),
       epsilon_(0.01f * model.support() * model.support()),
-      reason_(std::move(reason)) {
+      wall_friction_(model.parameters.choice(kWallFriction) == "no_slip" ? model.no_slip_scale
+                                                                         : 1.0f),
+      reason_(fmt::format("{}; wall term x {:.3g} ({} walls; no_slip: x {:.3g})", reason,
+                          wall_friction_, model.parameters.choice(kWallFriction),
+                          model.no_slip_scale)) {
   if (implicit)
-    implicit_.emplace(epsilon_, static_cast<float>(model.parameters.number(kTolerance)),
+    implicit_.emplace(epsilon_, wall_friction_,
+                      static_cast<float>(model.parameters.number(kTolerance)),
                       static_cast<int>(model.parameters.number(kMaxIterations)));
 }
 
@@ -70,7 +76,7 @@ void Viscosity::apply(StepContext &ctx) {
     for (const FluidPair &q : ctx.neighbors.fluid.of(i))
       a += morris_term(pair_viscosity(p, i, q.j), vi - p.v[q.j], xi - p.x[q.j], eps,
                        q.mass_grad_factor);
-    const float wall = wall_viscosity(p, i);
+    const float wall = wall_viscosity(p, i, wall_friction_);
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i))
       a += morris_term(wall, vi - ctx.boundary.velocity[q.b], xi - ctx.boundary.x[q.b], eps,
                        q.volume_grad_factor);
@@ -99,7 +105,7 @@ void Viscosity::add_boundary_reaction(const StepContext &ctx,
     const Vec3f r = p.x[i] - ctx.boundary.x[q.b];
     const Vec3f dv = seen_velocity_[i] - ctx.boundary.velocity[q.b];
     return (p.mass[i] * ctx.dt * kDimensionFactor) *
-           morris_term(wall_viscosity(p, i), dv, r, epsilon_, q.volume_grad_factor);
+           morris_term(wall_viscosity(p, i, wall_friction_), dv, r, epsilon_, q.volume_grad_factor);
   });
 }
 

@@ -5,9 +5,9 @@
 // Computer Graphics"):
 //   a_i = 2 (d + 2) sum_j nu_ij (m_j / rho_ij) (v_ij . x_ij) / (|x_ij|^2 + 0.01 h^2) grad W_ij
 // with nu_ij and rho_ij the pair means, which makes the pair forces equal and opposite. Walls
-// enter with their boundary particles (v_b = 0 for static ones, mass rho0_i V_b), so the
-// viscous wall stress is no-slip in the SPH sense. The kinematic viscosity nu_i is each
-// fluid's <viscosity> (its material).
+// enter with their boundary particles (their wall's velocity, mass rho0_i V_b), scaled by
+// <wall_friction>: `plain` 1, `no_slip` the scale of boundary/wall_friction.hpp. The kinematic
+// viscosity nu_i is each fluid's <viscosity> (its material).
 //
 // Two ways to integrate it, one for the whole world (a pair between two fluids must see one
 // method for its forces to stay equal and opposite):
@@ -27,6 +27,7 @@
 namespace hydrolink::sph {
 
 std::vector<std::string_view> viscosity_method_names();
+std::vector<std::string_view> wall_friction_names();
 
 class Viscosity final : public Force {
  public:
@@ -57,7 +58,17 @@ class Viscosity final : public Force {
       "Implicit viscosity: iteration cap of each solve; solves stopped there above the tolerance "
       "are counted in summary.json.",
       Parameter::Kind::integer};
-  static constexpr Parameter kTable[] = {kMethod, kTolerance, kMaxIterations};
+  static constexpr Parameter kWallFriction{
+      "wall_friction",
+      "",
+      0,
+      {},
+      "`plain`: a boundary particle holds the fluid as fluid moving with the wall would; "
+      "`no_slip`: scaled so that a flat wall gives a linear shear its exact stress (viscous "
+      "fluids slip along `plain` walls; docs/validation.md, \"Viscosity\").",
+      Parameter::Kind::choice,
+      &wall_friction_names};
+  static constexpr Parameter kTable[] = {kMethod, kTolerance, kMaxIterations, kWallFriction};
 
   static std::unique_ptr<Force> make(const FluidModel &model, const FluidParticles &particles);
   Viscosity(const FluidModel &model, bool implicit, std::string reason);
@@ -73,8 +84,9 @@ class Viscosity final : public Force {
                              std::vector<BoundaryImpulse> &impulses) const override;
 
  private:
-  float epsilon_;       // 0.01 h^2 keeps the term finite for coincident particles
-  std::string reason_;  // which method, and why
+  float epsilon_;        // 0.01 h^2 keeps the term finite for coincident particles
+  float wall_friction_;  // FluidModel::wall_friction
+  std::string reason_;   // which method, and why
   std::optional<ImplicitViscosity> implicit_;
   std::vector<Vec3f> seen_velocity_;  // the velocities of this step's wall term
   std::vector<Vec3f> warm_start_;     // implicit: v - v* of the last step, in the state arrays
