@@ -158,27 +158,38 @@ double shear_rate(const sph::FluidParticles &p, const Couette &c) {
   return (n * szu - sz * su) / (n * szz - sz * sz);
 }
 
+// Time averages over 0.1 s after `settle` of a world with one moving link, driven by its one
+// joint: what the fluid exerts on the link (owner 1) and on the static walls (owner 0), N and
+// N m about the world origin, and the joint's velocity.
+struct Steady {
+  Vec3 link_force = Vec3::Zero(), link_torque = Vec3::Zero();
+  Vec3 wall_force = Vec3::Zero(), wall_torque = Vec3::Zero();
+  double joint_velocity = 0.0;
+};
+
+Steady steady_average(driver::World &world, double settle) {
+  Steady sum;
+  double time = 0.0;
+  std::vector<rigid::JointState> joints;
+  testing::run_in_memory(world, settle + 0.1, [&](const driver::World &w, const sph::StepStats &s) {
+    if (w.fluid.time() <= settle) return;
+    const std::vector<sph::BoundaryImpulse> &j = w.fluid.boundary_impulses();
+    sum.link_force += j[1].linear, sum.link_torque += j[1].angular;
+    sum.wall_force += j[0].linear, sum.wall_torque += j[0].angular;
+    w.rigid->read_joints(joints);
+    sum.joint_velocity += joints[0].velocity * s.dt;
+    time += s.dt;
+  });
+  for (Vec3 *v : {&sum.link_force, &sum.link_torque, &sum.wall_force, &sum.wall_torque}) *v /= time;
+  sum.joint_velocity /= time;
+  return sum;
+}
+
 Drag couette_drag(const Couette &c, const std::string &name) {
   auto world = driver::build_world(testing::load_text_world(couette_world(c), name));
-  Drag d;
-  d.particles = world->fluid.particles().size();
-  double plate = 0.0, floor = 0.0, travel = 0.0, time = 0.0;
-  const double settle = 10 * c.depth * c.depth / c.nu + 0.02;
-  std::vector<rigid::JointState> joints;
-  testing::run_in_memory(
-      *world, settle + 0.1, [&](const driver::World &w, const sph::StepStats &s) {
-        if (w.fluid.time() <= settle) return;
-        plate += w.fluid.boundary_impulses()[1].linear.x();  // owner 1: the plate's link
-        floor += w.fluid.boundary_impulses()[0].linear.x();  // owner 0: static walls
-        w.rigid->read_joints(joints);
-        travel += joints[0].velocity * s.dt;
-        time += s.dt;
-      });
-  d.plate = plate / time;
-  d.floor = floor / time;
-  d.velocity = travel / time;
-  d.shear_rate = shear_rate(world->fluid.particles(), c);
-  return d;
+  const Steady steady = steady_average(*world, 10 * c.depth * c.depth / c.nu + 0.02);
+  return {steady.link_force.x(), steady.wall_force.x(), steady.joint_velocity,
+          shear_rate(world->fluid.particles(), c), world->fluid.particles().size()};
 }
 
 // The Morris shear stress on the rest lattice over its continuum value: the kernel's moment
@@ -315,25 +326,11 @@ struct Torque {
 
 Torque taylor_couette_torque(const TaylorCouette &c, const std::string &name) {
   auto world = driver::build_world(testing::load_text_world(taylor_couette_world(c, name), name));
-  Torque t;
-  t.particles = world->fluid.particles().size();
-  const double gap = c.outer - c.inner, settle = 10 * gap * gap / c.nu + 0.02;
-  double angular = 0.0, tube = 0.0, turned = 0.0, time = 0.0;
-  std::vector<rigid::JointState> joints;
-  testing::run_in_memory(*world, settle + 0.1,
-                         [&](const driver::World &w, const sph::StepStats &s) {
-                           if (w.fluid.time() <= settle) return;
-                           // About the world origin, on the axis: the torque about the axis.
-                           angular += w.fluid.boundary_impulses()[1].angular.z();
-                           tube += w.fluid.boundary_impulses()[0].angular.z();
-                           w.rigid->read_joints(joints);
-                           turned += joints[0].velocity * s.dt;
-                           time += s.dt;
-                         });
-  t.torque = angular / time;
-  t.tube = tube / time;
-  t.omega = turned / time;
-  return t;
+  const double gap = c.outer - c.inner;
+  // About the world origin, on the axis: z is the torque about the axis.
+  const Steady steady = steady_average(*world, 10 * gap * gap / c.nu + 0.02);
+  return {steady.link_torque.z(), steady.wall_torque.z(), steady.joint_velocity,
+          world->fluid.particles().size()};
 }
 
 TEST(Viscosity, TaylorCouetteTorquesBalanceAndGrowWithTheLength) {

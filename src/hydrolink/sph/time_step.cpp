@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hydrolink::sph {
 
@@ -14,6 +15,12 @@ DivergenceError::DivergenceError(double t, std::string c, const std::string &det
           fmt::format("simulation diverged at t = {:.6f} s ({} check): {}", t, c, detail)),
       time(t),
       check(std::move(c)) {}
+
+float gravity_time_step(const FluidModel &m) {
+  const float g = m.gravity.norm();
+  return g > 0.0f ? kGravityStepFactor * std::sqrt(m.diameter() / g)
+                  : std::numeric_limits<float>::infinity();
+}
 
 float choose_time_step(const StepContext &ctx, float bound, float limit, double time) {
   const FluidParticles &p = ctx.particles;
@@ -25,8 +32,7 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
   const auto tighten = [&](float candidate, TimeStepBound bound_kind) {
     if (candidate < dt) dt = candidate, by = bound_kind;
   };
-  if (const float g = m.gravity.norm(); g > 0.0f)
-    tighten(kGravityStepFactor * std::sqrt(m.diameter() / g), TimeStepBound::gravity);
+  tighten(gravity_time_step(m), TimeStepBound::gravity);
   tighten(bound, TimeStepBound::solver);
   tighten(limit, TimeStepBound::output);
   if (p.size() == 0) return dt;

@@ -32,6 +32,9 @@ class DivergenceError : public std::runtime_error {
   std::string check;
 };
 
+// kGravityStepFactor sqrt(2r / |g|); infinity without gravity.
+float gravity_time_step(const FluidModel &model);
+
 // Returns the new time step and records in ctx.stats which bound decided it; `bound` is the
 // pressure solver's own limit and `limit` the caller's (e.g. to land on the next output frame).
 // Throws DivergenceError.

@@ -15,10 +15,7 @@ constexpr float kExplicitLimit = 0.125f;
 
 // The largest step choose_time_step can take: max_time_step, or the gravity bound below it.
 float largest_time_step(const FluidModel &m) {
-  float dt = m.max_time_step;
-  if (const float g = m.gravity.norm(); g > 0.0f)
-    dt = std::min(dt, kGravityStepFactor * std::sqrt(m.diameter() / g));
-  return dt;
+  return std::min(m.max_time_step, gravity_time_step(m));
 }
 
 }  // namespace
