@@ -227,6 +227,25 @@ TEST(JointVelocity, ReachesItsSpeedAndLosesToAJointDampingAsAProportionalLoopDoe
   }
 }
 
+TEST(JointVelocity, RefusesAVelocityBeyondTheJointsLimit) {
+  const std::string plugin =
+      "<plugin filename=\"hydrolink\" name=\"hydrolink::JointVelocity\">"
+      "<joint name=\"drive\"><velocity>-3</velocity></joint></plugin>";
+  const scene::WorldConfig c = testing::load_text_world(
+      held_world(HeldLink{}, "<limit><velocity>2</velocity></limit>", plugin), "velocity_limit");
+  try {
+    control::Controllers controllers(c);
+    FAIL() << "accepted a velocity beyond the limit";
+  } catch (const InputError &e) {
+    const std::string what = e.what();
+    std::cout << what << "\n";
+    EXPECT_NE(what.find("velocity_limit.sdf:"), std::string::npos) << what;
+    EXPECT_NE(what.find("<velocity>: -3 is beyond the velocity limit 2 of joint 'drive'"),
+              std::string::npos)
+        << what;
+  }
+}
+
 // A slider held by the world follows a cubic path with the default gains. Critically damped PD
 // with the path's rate fed forward lags by at most max |q*''| / omega^2 (its error is the
 // acceleration filtered by a non-negative impulse response of area 1 / omega^2), and settles on
