@@ -101,7 +101,23 @@ ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, std::vector<V
   precondition();
   d_ = z_;
   double rz = dot(r_, z_);
-  double residual = std::sqrt(dot(r_, r_)) / b_norm;
+  // The velocities end up off by r_i / m_i (see the end), so the residual is measured as that,
+  // in the kinetic-energy norm, against the predicted velocities and the block-Jacobi estimate
+  // D^-1 b (which carries the walls' velocities): sqrt(sum r_i.r_i / m_i / sum m_i (|v*_i|^2 +
+  // |D_i^-1 b_i|^2)). |r| / |b| would not do: with a stiff fluid the diagonal is
+  // m (1 + dt nu / h^2 ...), thousands of times m, and walls moving under it put that factor
+  // times their velocity into b.
+  const double scale = deterministic_sum(n, [&](std::size_t i) {
+    return double(p.mass[i]) * (double(predicted_[i].squaredNorm()) +
+                                double((inverse_diagonal_[i] * b_[i]).squaredNorm()));
+  });
+  const auto relative_residual = [&] {
+    return std::sqrt(deterministic_sum(n, [&](std::size_t i) {
+                       return double(r_[i].squaredNorm()) / double(p.mass[i]);
+                     }) /
+                     scale);
+  };
+  double residual = relative_residual();
   while (residual > tolerance_ && result.iterations < max_iterations_) {
     multiply(ctx, d_, q_);
     const double dq = dot(d_, q_);
@@ -113,7 +129,7 @@ ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, std::vector<V
       r_[i] -= alpha * q_[i];
     }
     ++result.iterations;
-    residual = std::sqrt(dot(r_, r_)) / b_norm;
+    residual = relative_residual();
     precondition();
     const double rz_next = dot(r_, z_);
     const auto beta = static_cast<float>(rz_next / rz);
@@ -130,7 +146,7 @@ ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, std::vector<V
   multiply(ctx, v, q_);
   iterate.assign(v.begin(), v.end());
   for (std::size_t i = 0; i < n; ++i) {
-    p.v[i] = v[i] + (b_[i] - q_[i]) / p.mass[i];
+    p.v[i] = result.converged ? v[i] + (b_[i] - q_[i]) / p.mass[i] : v[i];
     v[i] -= predicted_[i];
   }
   return result;

@@ -21,7 +21,7 @@ namespace hydrolink::sph {
 struct ImplicitViscosityResult {
   int iterations = 0;
   bool converged = true;
-  double residual = 0.0;  // |b - A v| / |b| at the end
+  double residual = 0.0;  // at the end, r = b - A v: see solve()
 };
 
 class ImplicitViscosity {

@@ -49,7 +49,8 @@ class Viscosity final : public Force {
       "",
       1e-3,
       {0, 1, true, true},
-      "Implicit viscosity: relative residual |b - A v| / |b| at which the solve stops."};
+      "Implicit viscosity: the solve stops when the velocities' error, r_i / m_i for the residual "
+      "r = b - A v, is this fraction of the velocities (kinetic-energy norm)."};
   static constexpr Parameter kMaxIterations{
       "viscosity_max_iterations",
       "",
@@ -70,7 +71,7 @@ class Viscosity final : public Force {
       &wall_friction_names};
   static constexpr Parameter kTable[] = {kMethod, kTolerance, kMaxIterations, kWallFriction};
 
-  static std::unique_ptr<Force> make(const FluidModel &model, const FluidParticles &particles);
+  static std::unique_ptr<Force> make(const FluidModel &model);
   Viscosity(const FluidModel &model, bool implicit, std::string reason);
   std::string_view name() const override { return kName; }
   std::string describe() const override { return reason_; }
