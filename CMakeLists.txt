@@ -52,6 +52,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/scene/sdf_element.cpp
   src/hydrolink/scene/mesh_file.cpp
   src/hydrolink/scene/shape_geometry.cpp
+  src/hydrolink/scene/fluid_flow.cpp
   src/hydrolink/scene/fluid_shape.cpp
   src/hydrolink/boundary/sampling.cpp
   src/hydrolink/boundary/mesh_shape.cpp
@@ -64,6 +65,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/rigid/factory.cpp
   src/hydrolink/rigid/gz/compiled_sdf.cpp
   src/hydrolink/rigid/gz/gz_world.cpp
+  src/hydrolink/coupling/emitters_and_sinks.cpp
   src/hydrolink/coupling/exchange.cpp
   src/hydrolink/control/joint_inertia.cpp
   src/hydrolink/control/joint_plugin.cpp
@@ -72,6 +74,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/control/trajectory.cpp
   src/hydrolink/control/travelling_wave.cpp
   src/hydrolink/control/controllers.cpp
+  src/hydrolink/sph/emitter.cpp
   src/hydrolink/sph/particles.cpp
   src/hydrolink/sph/cell_grid.cpp
   src/hydrolink/sph/neighbors.cpp

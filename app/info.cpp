@@ -40,6 +40,31 @@ std::string describe(const scene::Shape &shape) {
   return std::visit(visitor, shape);
 }
 
+// Each emitter as built: where it points, what it puts out and when.
+void print_emitters(std::ostream &out, const driver::World &world) {
+  const scene::WorldConfig &c = world.config;
+  std::size_t k = 0;
+  for (const scene::FluidPhase &f : c.fluids)
+    for (const scene::Emitter &e : f.emitters) {
+      const sph::EmitterModel &m = world.flow.emitters()[k++].model;
+      const auto t = e.pose.translation();
+      // Rounded, so that a pose given in radians to 9 digits reads as the axis it means.
+      const Vec3 axis = (e.pose.linear().col(2) * 1e6).array().round() / 1e6 + 0.0;
+      const std::string opening =
+          e.opening == scene::Emitter::Opening::box
+              ? fmt::format("box {} x {} m", e.size.x(), e.size.y())
+              : fmt::format("circle {} m", e.size.x());
+      fmt::print(out,
+                 "  emitter of '{}': {} at ({:.4g}, {:.4g}, {:.4g}) along ({:.3g}, {:.3g}, {:.3g}) "
+                 "in the frame of {}; {} particles a layer every {:.4g} m at {} m/s: {:.4g} kg/s "
+                 "from {} s to {} s\n",
+                 f.name, opening, t.x(), t.y(), t.z(), axis.x(), axis.y(), axis.z(),
+                 e.link.empty() ? "the world" : "link " + e.link, m.points.size(),
+                 m.layer_spacing, e.speed, m.rest_density * m.area * m.speed, e.start_time,
+                 e.end_time);
+    }
+}
+
 void print_moving_models(std::ostream &out, const driver::World &world) {
   const scene::WorldConfig &c = world.config;
   fmt::print(out,
@@ -97,7 +122,7 @@ void print_info(std::ostream &out, const driver::World &world) {
     const std::string value = p.kind == Parameter::Kind::choice
                                   ? c.parameters.choice(p)
                                   : format_number(c.parameters.number(p));
-    fmt::print(out, "  {:<22}{}{}{}{}\n", p.name, value, p.unit.empty() ? "" : " ",
+    fmt::print(out, "  {:<25}{}{}{}{}\n", p.name, value, p.unit.empty() ? "" : " ",
                p.unit, c.parameters.given(p) ? "" : " (default)");
   }
   if (const std::string derived = world.fluid.solver().describe(); !derived.empty())
@@ -111,11 +136,19 @@ void print_info(std::ostream &out, const driver::World &world) {
       fmt::print(out, "  {}: {}\n", f->name(), derived);
   fmt::print(out, "  end_time              {} s\n", c.end_time);
   fmt::print(out, "  output rate           {} frames/s\n", c.output.rate);
-  for (const scene::FluidPhase &f : c.fluids)
+  for (const scene::FluidPhase &f : c.fluids) {
     fmt::print(out,
                "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s, {} block(s), {} "
-               "shape(s)\n",
-               f.name, f.density(), f.viscosity(), f.blocks.size(), f.shapes.size());
+               "shape(s), {} emitter(s), {} sink(s)\n",
+               f.name, f.density(), f.viscosity(), f.blocks.size(), f.shapes.size(),
+               f.emitters.size(), f.sinks.size());
+    for (const scene::Sink &s : f.sinks) {
+      const auto t = s.pose.translation();
+      fmt::print(out, "  sink: box {} x {} x {} m at ({:.4g}, {:.4g}, {:.4g})\n", s.size.x(),
+                 s.size.y(), s.size.z(), t.x(), t.y(), t.z());
+    }
+  }
+  print_emitters(out, world);
   fmt::print(out, "static collisions       {}\n", c.static_collisions.size());
   for (std::size_t k = 0; k < c.static_collisions.size(); ++k) {
     const scene::Collision &col = c.static_collisions[k];

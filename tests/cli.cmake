@@ -81,6 +81,12 @@ _cli_test(cli.info_dam_break_box 0 stdout "model 'box'" "link 'body': mass 0.896
           ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/dam_break_box.sdf)
 _cli_test(cli.info_viscous_dam_break 0 stdout "viscosity: implicit .auto: nu dt" --
           ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/viscous_dam_break.sdf)
+_cli_test(cli.info_printing 0 stdout "emitter of 'paste': circle 0.004 m" "link printer::nozzle"
+          "12 particles a layer" -- ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/printing.sdf)
+_cli_test(cli.info_honey_pour 0 stdout "shape.s., 1 emitter" "emitter of 'honey'" --
+          ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/honey_pour.sdf)
+_cli_test(cli.info_pour_cup 0 stdout "meshes/cup.obj" "arm::wrist: revolute" --
+          ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/pour_cup.sdf)
 # A run publishing live topics finishes like any other (the topics: test_transport).
 _cli_test(cli.run_publishing 0 stderr "" --
           ${_cli_bin} run ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf --until 0.1 --publish 50

@@ -47,7 +47,7 @@ check_frames fluid
 check_frames bodies
 
 rows=0
-while IFS=, read -r frame time file bodies bgeo; do
+while IFS=, read -r frame time file bodies bgeo _; do
   [[ $frame == frame ]] && continue
   rows=$((rows + 1))
   for f in "$file" "$bodies" "$bgeo"; do

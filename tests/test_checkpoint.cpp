@@ -108,6 +108,25 @@ TEST_F(Checkpoint, ResumedControlledChainWritesTheSameBytes) {
   ASSERT_TRUE(fs::exists(dir_ / "whole" / "joints.csv"));
 }
 
+// Particles entering (a jet from above) and leaving (a drain in a corner of the floor) on both
+// sides of the checkpoint: the layers out, the next id and the counts are in it.
+TEST_F(Checkpoint, ResumedRunWithAnEmitterAndASinkWritesTheSameBytes) {
+  testing::TankSpec t;
+  t.side = 0.1;
+  t.fluids =
+      "<fluid name=\"water\"><block><min>0 0 0</min><max>0.1 0.1 0.03</max></block>"
+      "<emitter><pose>0.05 0.05 0.15 3.14159265 0 0</pose><size>0.03</size><speed>0.5</speed>"
+      "</emitter><sink><pose>0.015 0.015 0.015 0 0 0</pose><size>0.03 0.03 0.03</size></sink>"
+      "</fluid><output><rate>25</rate></output>";
+  const scene::WorldConfig config =
+      testing::load_text_world(testing::tank_world(t, ""), "checkpoint_flow");
+  expect_identical_resume([&] { return driver::build_world(config); }, 4);
+  const std::string summary = slurp(dir_ / "resumed" / "summary.json");
+  std::printf("  %s", summary.substr(summary.find("\"emitted_particles\""), 80).c_str());
+  EXPECT_EQ(summary.find("\"emitted_particles\": 0,"), std::string::npos);
+  EXPECT_EQ(summary.find("\"removed_by_sinks\": 0,"), std::string::npos);
+}
+
 TEST_F(Checkpoint, RefusesAnotherWorldAndADamagedFile) {
   auto world = floating_box();
   run(*world, dir_ / "a", 0.05, 0.04);

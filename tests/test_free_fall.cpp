@@ -13,7 +13,7 @@ namespace hydrolink {
 namespace {
 
 TEST(FreeFall, MomentumIsMgt) {
-  for (const std::string &viscosity : {"explicit", "implicit"})
+  for (const std::string viscosity : {"explicit", "implicit"})
     for (const sph::PressureSolverEntry &solver : sph::pressure_solvers()) {
       scene::WorldConfig config = testing::test_world("free_fall.sdf");
       config.parameters.set("solver", std::string(solver.name));

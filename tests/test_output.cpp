@@ -47,17 +47,18 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   std::ifstream csv(out / "frames.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "frame,time,file,bodies_file,bgeo_file");
+  EXPECT_EQ(line, "frame,time,file,bodies_file,bgeo_file,particles,emitted,removed");
   std::vector<std::pair<double, std::string>> frames;
   while (std::getline(csv, line)) {
     std::istringstream row(line);
-    std::string frame, time, file, bodies, bgeo;
-    std::getline(row, frame, ',');
-    std::getline(row, time, ',');
-    std::getline(row, file, ',');
-    std::getline(row, bodies, ',');
-    std::getline(row, bgeo);
+    std::string frame, time, file, bodies, bgeo, particles, emitted, removed;
+    for (std::string *cell : {&frame, &time, &file, &bodies, &bgeo, &particles, &emitted})
+      std::getline(row, *cell, ',');
+    std::getline(row, removed);
     EXPECT_EQ(bgeo, "");  // vtk only by default
+    EXPECT_EQ(std::stoul(particles), world->fluid.particles().size());
+    EXPECT_EQ(emitted, "0");  // no emitter
+    EXPECT_EQ(removed, "0");
     EXPECT_EQ(bodies, fmt::format("bodies/bodies_{:06d}.vtk", frames.size()));
     EXPECT_TRUE(fs::exists(out / bodies)) << bodies;
     EXPECT_EQ(std::stoi(frame), static_cast<int>(frames.size()));
@@ -141,11 +142,12 @@ TEST(Output, BgeoOnlyFramesAreListedAndSized) {
   std::getline(csv, line);
   int rows = 0;
   while (std::getline(csv, line)) {
-    const std::string bgeo = fmt::format("fluid/fluid_{:06d}.bgeo", rows);
-    EXPECT_EQ(line.substr(line.size() - bgeo.size()), bgeo) << line;
+    const std::string bgeo = fmt::format("fluid/fluid_{:06d}.bgeo,", rows);
+    EXPECT_NE(line.find(bgeo), std::string::npos) << line;
     EXPECT_NE(line.find(",,bodies/"), std::string::npos) << line;  // no .vtk frame
     // 161 bytes of header, attribute definitions and trailer, 44 per point (see io/bgeo.hpp).
-    EXPECT_EQ(fs::file_size(out / bgeo), 161 + 44 * world->fluid.particles().size());
+    EXPECT_EQ(fs::file_size(out / bgeo.substr(0, bgeo.size() - 1)),
+              161 + 44 * world->fluid.particles().size());
     ++rows;
   }
   EXPECT_EQ(rows, 2);

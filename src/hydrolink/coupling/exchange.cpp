@@ -28,14 +28,18 @@ rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_
   return {impulse.linear / dt, (impulse.angular - center_of_mass.cross(impulse.linear)) / dt};
 }
 
-const sph::StepStats &step(sph::Simulation &fluid, boundary::BoundarySet &boundary,
-                           const RigidSide &side, Exchange &state, double max_dt) {
+const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
+                           boundary::BoundarySet &boundary, const RigidSide &side,
+                           Exchange &state, double max_dt) {
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
   };
   const auto start = Clock::now();
   if (side.rigid) side.rigid->read_links(state.links);
+  const auto flow_start = Clock::now();
+  flow.apply(fluid, state.links);
+  const auto flow_end = Clock::now();
   boundary.update(state.links, fluid.particles().x);
   const auto fluid_start = Clock::now();
   const sph::StepStats &stats = fluid.step(boundary.view(), max_dt);
@@ -45,7 +49,8 @@ const sph::StepStats &step(sph::Simulation &fluid, boundary::BoundarySet &bounda
   for (std::size_t k = 0; k < state.links.size(); ++k)
     state.wrenches[k] = wrench_of(impulses[k + 1], state.links[k].center_of_mass, stats.dt);
   if (side.rigid) advance_rigid(side, stats.dt, state);
-  state.boundary_seconds += seconds(start, fluid_start);
+  state.boundary_seconds += seconds(start, flow_start) + seconds(flow_end, fluid_start);
+  state.flow_seconds += seconds(flow_start, flow_end);
   state.rigid_seconds += seconds(fluid_end, Clock::now());
   return stats;
 }

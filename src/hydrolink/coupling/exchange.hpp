@@ -1,11 +1,12 @@
 // One exchange between the fluid and the rigid world, as the coupling contract of
 // ../shared/ARCHITECTURE.md lays it out:
-//   read link states -> place boundaries -> fluid step -> link wrenches ->
+//   read link states -> emitters and sinks -> place boundaries -> fluid step -> link wrenches ->
 //   rigid sub-steps, each: read joints -> control -> rigid step
 #pragma once
 
 #include "hydrolink/boundary/boundary_set.hpp"
 #include "hydrolink/control/controllers.hpp"
+#include "hydrolink/coupling/emitters_and_sinks.hpp"
 #include "hydrolink/rigid/rigid_world.hpp"
 #include "hydrolink/sph/simulation.hpp"
 
@@ -22,9 +23,10 @@ struct Exchange {
   std::vector<control::JointCommand> commands;
   std::vector<double> efforts;
   // Wall-clock seconds spent outside the fluid step, over all exchanges: reading link states
-  // and placing their boundary particles; wrenches, control and rigid sub-steps.
-  double boundary_seconds = 0.0, rigid_seconds = 0.0;
-  double coupling_seconds() const { return boundary_seconds + rigid_seconds; }
+  // and placing their boundary particles; emitters and sinks; wrenches, control and rigid
+  // sub-steps.
+  double boundary_seconds = 0.0, flow_seconds = 0.0, rigid_seconds = 0.0;
+  double coupling_seconds() const { return boundary_seconds + flow_seconds + rigid_seconds; }
 };
 
 // The moving side of a world; rigid is null when no model moves.
@@ -35,8 +37,9 @@ struct RigidSide {
 
 // One coupled step: the fluid step and the rigid sub-steps over the same dt, recording in
 // `state` what crossed. Throws sph::DivergenceError.
-const sph::StepStats &step(sph::Simulation &fluid, boundary::BoundarySet &boundary,
-                           const RigidSide &side, Exchange &state, double max_dt);
+const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
+                           boundary::BoundarySet &boundary, const RigidSide &side,
+                           Exchange &state, double max_dt);
 
 // The rigid half of an exchange: dt in equal steps no longer than the rigid world's own, each
 // re-applying state.wrenches and the controllers' fresh efforts.

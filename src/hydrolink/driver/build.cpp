@@ -8,7 +8,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <limits>
 
 namespace hydrolink::driver {
@@ -20,14 +22,18 @@ namespace {
 // faces fills it as the block of that box), and the outermost sit a radius inside its surface
 // on average. Masses make the lattice's SPH density exactly the rest density, so a fluid starts
 // at rest whatever the kernel.
+// The mass of one particle of `fluid` on the lattice of spacing 2 r.
+float particle_mass(const scene::FluidPhase &fluid, const sph::AnyKernel &kernel, double radius) {
+  return static_cast<float>(fluid.density() / sph::lattice_sum(kernel, 2.0 * radius));
+}
+
 sph::FluidParticles fill_fluids(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
                                 double radius) {
   sph::FluidParticles p;
   const double d = 2.0 * radius;
-  const double volume = 1.0 / sph::lattice_sum(kernel, d);
   for (std::size_t phase = 0; phase < config.fluids.size(); ++phase) {
     const scene::FluidPhase &fluid = config.fluids[phase];
-    const auto mass = static_cast<float>(fluid.density() * volume);
+    const float mass = particle_mass(fluid, kernel, radius);
     // Adds the lattice points of `b` that `keep` accepts, moving at the block's velocity.
     auto fill = [&](const scene::Block &b, const auto &keep) {
       const Eigen::Vector3i n = scene::lattice_points(b, d).cast<int>();
@@ -68,8 +74,39 @@ std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Col
         break;
       }
   }
-  if (count > 0) p.remove_if(remove);
+  if (count > 0) {
+    p.remove_if(remove);
+    // The lattice's ids stay 0 .. n - 1.
+    std::iota(p.id.begin(), p.id.end(), 0);
+  }
   return count;
+}
+
+// Each fluid's emitters, on the lattice its blocks are filled on, and its sinks.
+coupling::EmittersAndSinks make_flow(const scene::WorldConfig &config,
+                                     const sph::AnyKernel &kernel, double radius) {
+  std::vector<coupling::EmittersAndSinks::Emitter> emitters;
+  std::vector<sph::SinkModel> sinks;
+  for (std::size_t phase = 0; phase < config.fluids.size(); ++phase) {
+    const scene::FluidPhase &fluid = config.fluids[phase];
+    for (const scene::Emitter &e : fluid.emitters) {
+      const auto opening = e.opening == scene::Emitter::Opening::box
+                               ? sph::EmitterModel::Opening::box
+                               : sph::EmitterModel::Opening::circle;
+      sph::EmitterModel m =
+          sph::make_emitter(opening, e.size, 2.0 * radius, particle_mass(fluid, kernel, radius),
+                            static_cast<float>(fluid.density()));
+      m.speed = e.speed;
+      m.start_time = e.start_time;
+      m.end_time = e.end_time;
+      m.viscosity = static_cast<float>(fluid.viscosity());
+      m.phase = static_cast<std::uint8_t>(phase);
+      emitters.push_back({std::move(m), e.pose, e.link_index});
+    }
+    for (const scene::Sink &s : fluid.sinks)
+      sinks.push_back({s.pose.inverse(), 0.5 * s.size, static_cast<std::uint8_t>(phase)});
+  }
+  return {std::move(emitters), std::move(sinks), static_cast<std::size_t>(config.max_particles)};
 }
 
 // The links' collisions at their initial poses, in world coordinates.
@@ -98,11 +135,15 @@ sph::Simulation make_simulation(const scene::WorldConfig &config, sph::FluidMode
 
 std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
+  for (const scene::FluidPhase &f : config.fluids)
+    model.viscosity.push_back(static_cast<float>(f.viscosity()));
   const double r = config.particle_radius();
   sph::FluidParticles particles = fill_fluids(config, model.kernel, r);
   const std::size_t removed_by_walls = remove_overlaps(particles, config.static_collisions, r);
   const std::size_t removed_by_links = remove_overlaps(particles, link_collisions(config.links), r);
-  if (particles.size() == 0)
+  const bool emitters = std::any_of(config.fluids.begin(), config.fluids.end(),
+                                    [](const scene::FluidPhase &f) { return !f.emitters.empty(); });
+  if (particles.size() == 0 && !emitters)
     throw InputError(
         fmt::format("{}: <fluid>: the blocks hold no particle (each block must be at least 2 * "
                     "particle_radius = {} m on every axis and not inside a collision)",
@@ -112,6 +153,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                                         config.file, config.links.size(),
                                         std::numeric_limits<std::uint16_t>::max() - 1));
   const double spacing = kBoundarySpacing * 2.0 * r;
+  const sph::AnyKernel model_kernel = model.kernel;
   model.no_slip_scale =
       static_cast<float>(boundary::wall_friction_scale(model.kernel, 2.0 * r, spacing));
   boundary::BoundarySet boundary(
@@ -123,6 +165,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
       std::unique_ptr<World>(new World{config,
                                        std::move(boundary),
                                        make_simulation(config, std::move(model), std::move(particles)),
+                                       make_flow(config, model_kernel, r),
                                        std::move(rigid),
                                        std::move(controllers),
                                        {},

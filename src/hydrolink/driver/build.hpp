@@ -17,6 +17,7 @@ struct World {
   scene::WorldConfig config;
   boundary::BoundarySet boundary;
   sph::Simulation fluid;
+  coupling::EmittersAndSinks flow;  // the fluid's inflow and outflow
   std::unique_ptr<rigid::RigidWorld> rigid;  // null when no model moves
   control::Controllers controllers;
   coupling::Exchange exchange;
@@ -25,7 +26,7 @@ struct World {
 
   // One exchange (fluid step and rigid sub-steps) no longer than max_dt.
   const sph::StepStats &step(double max_dt) {
-    return coupling::step(fluid, boundary, {rigid.get(), &controllers}, exchange, max_dt);
+    return coupling::step(fluid, flow, boundary, {rigid.get(), &controllers}, exchange, max_dt);
   }
 };
 

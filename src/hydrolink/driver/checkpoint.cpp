@@ -6,10 +6,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
@@ -18,15 +20,15 @@ namespace hydrolink::driver {
 namespace {
 
 constexpr std::string_view kMagic = "HYDROLINK-CHECKPOINT";
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 // The sections in file order, with the version of each one's content.
 struct Section {
   char tag[5];
   std::uint32_t version;
 };
-constexpr Section kClock{"CLCK", 1}, kParticles{"PART", 2}, kStages{"STGE", 1}, kWalls{"WALL", 1},
-    kRigid{"RIGD", 2}, kRunPosition{"RUNP", 1};
+constexpr Section kClock{"CLCK", 2}, kParticles{"PART", 2}, kStages{"STGE", 1}, kFlow{"FLOW", 1},
+    kWalls{"WALL", 1}, kRigid{"RIGD", 2}, kRunPosition{"RUNP", 1};
 
 std::string read_file(const std::filesystem::path &file) {
   std::ifstream in(file, std::ios::binary);
@@ -157,6 +159,7 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   const sph::Simulation::Clock clock = world.fluid.clock();
   w.begin(kClock);
   w.put(clock.time), w.put(clock.dt), w.put(static_cast<std::uint64_t>(clock.steps));
+  w.put(clock.next_id);
   w.begin(kParticles);
   std::apply([&](const auto &...array) { (w.put(array), ...); }, world.fluid.particles().arrays());
   w.begin(kStages);
@@ -164,6 +167,10 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
     w.put(static_cast<std::uint64_t>(stage->state().size()));
     for (const std::vector<float> &array : stage->state()) w.put(array);
   }
+  const coupling::EmittersAndSinks::State &flow = world.flow.state();
+  w.begin(kFlow);
+  w.put(flow.layers), w.put(flow.driven);
+  w.put(flow.emitted), w.put(flow.removed), w.put(flow.dropped_layers);
   const boundary::StaticBoundary::State walls = world.boundary.walls().state();
   w.begin(kWalls);
   w.put(walls.x), w.put(walls.volume), w.put(walls.count);
@@ -197,6 +204,7 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   r.begin(kClock);
   clock.time = r.get<double>(), clock.dt = r.get<float>();
   clock.steps = r.get<std::uint64_t>();
+  clock.next_id = r.get<std::int64_t>();
   sph::FluidParticles particles;
   r.begin(kParticles);
   std::apply([&](auto &...array) { (r.get(array), ...); }, particles.arrays());
@@ -210,13 +218,14 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   for (const Vec3f &x : particles.x)
     if (!(x.array().abs() <= 1e9f).all())
       r.fail("a particle position is not finite or beyond 1e9 m");
-  // Frames list the particles by id: the ids must be 0 .. n - 1, each once.
-  std::vector<bool> seen(particles.size(), false);
-  for (const std::int32_t id : particles.id) {
-    if (id < 0 || static_cast<std::size_t>(id) >= seen.size() || seen[id])
-      r.fail("particle ids are not 0 .. n - 1, each once");
-    seen[id] = true;
-  }
+  // Frames list the particles by id: each id once, below the next one to be given.
+  if (clock.next_id < 0 || clock.next_id > std::numeric_limits<std::int32_t>::max())
+    r.fail("the next particle id is out of range");
+  std::vector<std::int32_t> ids = particles.id;
+  std::sort(ids.begin(), ids.end());
+  if (std::adjacent_find(ids.begin(), ids.end()) != ids.end() ||
+      (!ids.empty() && (ids.front() < 0 || ids.back() >= clock.next_id)))
+    r.fail("particle ids are not unique, or not in 0 .. the next id");
   // Each stage's arrays: as many as the stage has, each empty (not used yet) or one per particle.
   r.begin(kStages);
   std::vector<std::vector<std::vector<float>>> stage_states;
@@ -230,6 +239,11 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
         r.fail(fmt::format("an array of stage {} differs in length", stage->name()));
     }
   }
+  coupling::EmittersAndSinks::State flow;
+  r.begin(kFlow);
+  r.get(flow.layers), r.get(flow.driven);
+  flow.emitted = r.get<std::uint64_t>(), flow.removed = r.get<std::uint64_t>();
+  flow.dropped_layers = r.get<std::uint64_t>();
   boundary::StaticBoundary::State walls;
   r.begin(kWalls);
   r.get(walls.x), r.get(walls.volume), r.get(walls.count);
@@ -252,6 +266,7 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   try {
     world.boundary.restore_walls(std::move(walls));
     if (world.rigid) world.rigid->restore_state(rigid_state);
+    world.flow.restore(std::move(flow));
   } catch (const std::invalid_argument &e) {
     r.fail(e.what());
   }
@@ -259,6 +274,7 @@ RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
   const std::vector<sph::Stage *> stages = world.fluid.stages();
   for (std::size_t k = 0; k < stages.size(); ++k) stages[k]->state() = std::move(stage_states[k]);
   exchange.boundary_seconds = world.exchange.boundary_seconds;
+  exchange.flow_seconds = world.exchange.flow_seconds;
   exchange.rigid_seconds = world.exchange.rigid_seconds;
   world.exchange = std::move(exchange);
   return position;

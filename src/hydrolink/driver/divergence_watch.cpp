@@ -88,10 +88,10 @@ void DivergenceWatch::check_walls(const World &world) const {
                   c.location, r));
 }
 
-// Within each window: the kinetic energy may grow by what gravity and the bodies supplied (with
-// a factor of two for the pressure solve's own error), by half of what it was at the window's
-// start, and by the energy of the whole fluid falling one particle radius (the floor below which
-// motion is noise). Checked every step, so a violent blow-up stops at once.
+// Within each window: the kinetic energy may grow by what gravity, the bodies and the emitters
+// supplied (with a factor of two for the pressure solve's own error), by half of what it was at
+// the window's start, and by the energy of the whole fluid falling one particle radius (the floor
+// below which motion is noise). Checked every step, so a violent blow-up stops at once.
 void DivergenceWatch::check_energy(const World &world, double dt) {
   const sph::FluidParticles &p = world.fluid.particles();
   const Vec3 g = world.fluid.model().gravity.cast<double>();
@@ -102,7 +102,8 @@ void DivergenceWatch::check_energy(const World &world, double dt) {
     return Eigen::Vector2d(double(p.mass[i]) * g.dot(p.v[i].cast<double>()),
                            kinetic_energy(p, i));
   });
-  double supply = dt * sums[0];
+  // What the emitters brought in at the exchange's start counts as supplied.
+  double supply = dt * sums[0] + world.flow.emitted_energy();
   // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
   const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
   for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {

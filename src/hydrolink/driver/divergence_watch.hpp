@@ -1,8 +1,8 @@
 // Checks after every exchange for blow-ups that the time step stage's speed check cannot see
 // (that one only trips past cfl * 2 r / min_time_step, hundreds of m/s at the defaults):
 //   wall:      a fluid particle deeper than one particle radius inside a static collision;
-//   energy:    the fluid's kinetic energy growing faster than gravity and the moving bodies can
-//              supply (over windows of kEnergyWindow simulated seconds);
+//   energy:    the fluid's kinetic energy growing faster than gravity, the moving bodies and the
+//              emitters can supply (over windows of kEnergyWindow simulated seconds);
 //   time step: the step cut to min_time_step for kStuckSteps steps in a row (something moves
 //              faster than the step can follow).
 // Each throws sph::DivergenceError naming the check, the time and the particle or the amounts.

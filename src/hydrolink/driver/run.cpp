@@ -36,7 +36,8 @@ struct Divergence {
 }  // namespace
 
 std::vector<sph::Profile::Entry> stage_times(const World &world, const RunTotals &totals) {
-  std::vector<sph::Profile::Entry> out{{"place boundaries", world.exchange.boundary_seconds}};
+  std::vector<sph::Profile::Entry> out{{"place boundaries", world.exchange.boundary_seconds},
+                                       {"emitters and sinks", world.exchange.flow_seconds}};
   const auto &fluid = world.fluid.profile().entries();
   out.insert(out.end(), fluid.begin(), fluid.end());
   out.emplace_back("rigid steps", world.exchange.rigid_seconds);
@@ -68,6 +69,10 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["boundary_particles"] = world.boundary.size();
   j["removed_particles"] = world.removed_by_walls;
   j["removed_by_bodies"] = world.removed_by_links;
+  const coupling::EmittersAndSinks::State &flow = world.flow.state();
+  j["emitted_particles"] = flow.emitted;
+  j["removed_by_sinks"] = flow.removed;
+  j["dropped_emitter_layers"] = flow.dropped_layers;
   j["steps"] = t.steps;
   j["frames"] = t.frames;
   j["sim_time_s"] = t.sim_time;
@@ -218,6 +223,11 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
                "warning: {} implicit viscosity solves of {} steps stopped at "
                "viscosity_max_iterations above viscosity_tolerance (see summary.json)\n",
                totals.viscosity_unconverged, totals.steps);
+  if (const std::uint64_t dropped = world.flow.state().dropped_layers; dropped > 0)
+    fmt::print(stderr,
+               "warning: the emitters dropped {} layers: the fluid held max_particles = {} "
+               "particles (see summary.json)\n",
+               dropped, world.config.max_particles);
   if (options.write_frames) write_summary(options.out / "summary.json", world, totals, divergence);
   if (failure) std::rethrow_exception(failure);
   return totals;

@@ -7,6 +7,8 @@ io::Snapshot take_snapshot(const World &world) {
   s.time = world.fluid.time();
   s.steps = world.fluid.steps();
   s.particles = world.fluid.particles();
+  s.emitted = world.flow.state().emitted;
+  s.removed = world.flow.state().removed;
   const std::size_t links = world.config.links.size();
   if (world.rigid) {
     world.rigid->read_links(s.links);

@@ -49,8 +49,7 @@ void put_attribute(std::vector<char> &buf, std::string_view name, std::uint16_t 
 void write_fluid_bgeo(const std::filesystem::path &file, const sph::FluidParticles &p,
                       double time) {
   const std::size_t n = p.size();
-  std::vector<std::uint32_t> by_id(n);
-  for (std::uint32_t i = 0; i < n; ++i) by_id[p.id[i]] = i;
+  const std::vector<std::uint32_t> by_id = p.id_order();
 
   std::vector<char> buf;
   buf.reserve(n * 40 + 256);

@@ -89,7 +89,7 @@ void FrameWriter::write(const Snapshot &snapshot, int frame) {
     io::write_fluid_bgeo(out_ / files.bgeo, snapshot.particles, time);
   }
   files.bodies = write_surfaces(frame, snapshot);
-  index_.add(frame, time, files);
+  index_.add(frame, time, files, snapshot);
   if (bodies_) {
     std::vector<rigid::Wrench> mean(impulse_.size());
     if (interval_ > 0.0)

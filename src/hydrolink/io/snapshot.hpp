@@ -18,6 +18,8 @@ struct Snapshot {
   std::uint64_t steps = 0;  // fluid steps taken
   // In the simulation's (z-order) storage order; `id` is the stable output order.
   sph::FluidParticles particles;
+  // Particles the emitters added and the sinks removed since the start of the run.
+  std::uint64_t emitted = 0, removed = 0;
   // One per moving link, in WorldConfig::links order, as the rigid world reports them now.
   std::vector<rigid::LinkState> links;
   // The fluid's constant wrench on each link over the last exchange (zero before the first),

@@ -19,8 +19,7 @@ void put_text(std::vector<char> &buf, const std::string &s) {
 
 void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &p, double time) {
   const std::size_t n = p.size();
-  std::vector<std::uint32_t> by_id(n);
-  for (std::uint32_t i = 0; i < n; ++i) by_id[p.id[i]] = i;
+  const std::vector<std::uint32_t> by_id = p.id_order();
 
   std::vector<char> buf;
   buf.reserve(n * 48 + 1024);

@@ -87,14 +87,18 @@ Vec3 read_velocity(const PluginElement &parent) {
   return v ? v->to_vec3() : Vec3::Zero();
 }
 
+Pose read_pose(const PluginElement &parent) {
+  const auto pose = parent.child("pose");
+  if (!pose) return Pose::Identity();
+  const std::vector<double> p = pose->to_numbers("x y z roll pitch yaw");
+  return to_eigen(ignition::math::Pose3d(p[0], p[1], p[2], p[3], p[4], p[5]));
+}
+
 FluidShape read_fluid_shape(const PluginElement &s) {
   s.expect_attributes({});
   s.expect_children({"pose", "geometry", "velocity"});
   FluidShape out;
-  if (const auto pose = s.child("pose")) {
-    const std::vector<double> p = pose->to_numbers("x y z roll pitch yaw");
-    out.pose = to_eigen(ignition::math::Pose3d(p[0], p[1], p[2], p[3], p[4], p[5]));
-  }
+  out.pose = read_pose(s);
   const auto geometry = s.child("geometry");
   if (!geometry) s.fail_missing("geometry");
   out.shape = read_geometry(*geometry);

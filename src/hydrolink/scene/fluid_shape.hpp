@@ -27,4 +27,7 @@ FluidShape read_fluid_shape(const PluginElement &shape);
 // <velocity> of a <block> or <shape>, zero when absent.
 Vec3 read_velocity(const PluginElement &parent);
 
+// <pose>x y z roll pitch yaw</pose> of a <shape>, <emitter> or <sink>, identity when absent.
+Pose read_pose(const PluginElement &parent);
+
 }  // namespace hydrolink::scene

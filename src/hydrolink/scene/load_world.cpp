@@ -2,6 +2,7 @@
 
 #include "hydrolink/hash.hpp"
 #include "hydrolink/input_error.hpp"
+#include "hydrolink/scene/fluid_flow.hpp"
 #include "hydrolink/scene/fluid_shape.hpp"
 #include "hydrolink/scene/mesh_file.hpp"
 #include "hydrolink/scene/particle_budget.hpp"
@@ -529,7 +530,7 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
     const std::vector<Parameter> material(std::begin(sph::kMaterialParameters),
                                           std::end(sph::kMaterialParameters));
     const std::vector<std::string_view> single = names_of(material);
-    const std::string_view repeatable[] = {"block", "shape"};
+    const std::string_view repeatable[] = {"block", "shape", "emitter", "sink"};
     f.expect_children(single, repeatable);
     FluidPhase phase;
     const auto name = f.attribute("name");
@@ -543,8 +544,11 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
     read_parameters(f, material, phase.material);
     for (const auto &b : f.children("block")) phase.blocks.push_back(read_block(b));
     for (const auto &s : f.children("shape")) phase.shapes.push_back(read_fluid_shape(s));
-    if (phase.blocks.empty() && phase.shapes.empty())
-      f.fail("fluid '" + phase.name + "' needs at least one <block> or <shape>");
+    for (const auto &e : f.children("emitter"))
+      phase.emitters.push_back(read_emitter(e, config.particle_radius()));
+    for (const auto &s : f.children("sink")) phase.sinks.push_back(read_sink(s));
+    if (phase.blocks.empty() && phase.shapes.empty() && phase.emitters.empty())
+      f.fail("fluid '" + phase.name + "' needs at least one <block>, <shape> or <emitter>");
     config.fluids.push_back(std::move(phase));
   }
   if (config.fluids.empty()) plugin.fail_missing("fluid");
@@ -724,6 +728,7 @@ WorldConfig load_world(const std::string &path, std::optional<int> max_particles
   for (uint64_t m = 0; m < world.ModelCount(); ++m) {
     scene.read_model(*world.ModelByIndex(m), Pose::Identity(), false, "");
   }
+  resolve_emitter_links(config);
   return config;
 }
 

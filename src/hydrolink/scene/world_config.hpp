@@ -152,11 +152,34 @@ struct FluidShape {
   Block bounds;                  // world-aligned box around it, with the velocity and location
 };
 
+// An <emitter> of a fluid (sph/emitter.hpp, scene/fluid_flow.hpp): an opening that pushes the
+// fluid out along its +z, fixed in the world or carried by a link (a nozzle).
+struct Emitter {
+  enum class Opening { circle, box };
+  Pose pose = Pose::Identity();  // in the link's frame, or the world's
+  Opening opening = Opening::circle;
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();  // circle: diameter, 0; box: width, height (m)
+  double speed = 0.0;                              // m/s
+  double start_time = 0.0, end_time = 1e9;         // s
+  std::string link{};   // scoped "model::link"; empty: the world
+  int link_index = -1;  // into WorldConfig::links; -1: the world
+  std::string location{}, link_location{};  // "FILE:LINE" of the <emitter>, of its <link>
+};
+
+// A <sink> of a fluid: a box that removes the fluid's particles that enter it.
+struct Sink {
+  Pose pose = Pose::Identity();  // of the box's centre, world
+  Vec3 size = Vec3::Zero();      // edge lengths, m
+  std::string location{};
+};
+
 struct FluidPhase {
   std::string name;
   ParameterValues material;  // for sph/material.hpp's table
   std::vector<Block> blocks;
   std::vector<FluidShape> shapes;
+  std::vector<Emitter> emitters;
+  std::vector<Sink> sinks;
 
   double density() const { return material.number(sph::kRestDensity); }           // kg/m^3
   double viscosity() const { return material.number(sph::kKinematicViscosity); }  // m^2/s

@@ -25,6 +25,10 @@ struct FluidModel {
   // Scale of the viscosity's wall term that makes walls no-slip (boundary/wall_friction.hpp);
   // set by driver::build_world from the boundary lattice, used with <wall_friction>no_slip.
   float no_slip_scale = 1.0f;
+  // Kinematic viscosity of each fluid, m^2/s (particles of phase k have viscosity[k]); known
+  // before any particle exists, as a fluid may start empty and enter through an emitter. Set by
+  // driver::build_world.
+  std::vector<float> viscosity;
 
   float diameter() const { return 2.0f * particle_radius; }
   float support() const { return 4.0f * particle_radius; }

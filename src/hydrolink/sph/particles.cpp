@@ -2,6 +2,8 @@
 
 #include "hydrolink/sph/parallel.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <tuple>
 
 namespace hydrolink::sph {
@@ -33,12 +35,19 @@ void FluidParticles::permute(std::span<const std::uint32_t> order) {
       arrays());
 }
 
-void FluidParticles::remove_if(const std::vector<bool> &remove) {
+std::vector<std::uint32_t> FluidParticles::remove_if(const std::vector<bool> &remove) {
   std::vector<std::uint32_t> keep;
   for (std::uint32_t i = 0; i < remove.size(); ++i)
     if (!remove[i]) keep.push_back(i);
-  permute(keep);
-  for (std::int32_t i = 0; i < static_cast<std::int32_t>(id.size()); ++i) id[i] = i;
+  if (keep.size() != size()) permute(keep);
+  return keep;
+}
+
+std::vector<std::uint32_t> FluidParticles::id_order() const {
+  std::vector<std::uint32_t> order(size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return id[a] < id[b]; });
+  return order;
 }
 
 }  // namespace hydrolink::sph

@@ -20,7 +20,9 @@ struct FluidParticles {
   std::vector<float> mass;      // kg
   std::vector<float> rest_density;
   std::vector<float> viscosity;  // kinematic, m^2/s
-  std::vector<std::int32_t> id;  // stable across reorders; output order key
+  // Unique, stable across reorders and never reused (particles enter and leave: emitters,
+  // sinks); the output order key.
+  std::vector<std::int32_t> id;
   std::vector<std::uint8_t> phase;
 
   std::size_t size() const { return x.size(); }
@@ -36,8 +38,10 @@ struct FluidParticles {
   void add(const Vec3f &position, float m, float rho0, float nu, std::uint8_t phase_index);
   // Reorders every array: new[i] = old[order[i]].
   void permute(std::span<const std::uint32_t> order);
-  // Keeps the particles whose flag is false.
-  void remove_if(const std::vector<bool> &remove);
+  // Keeps the particles whose flag is false, in order; returns the kept (old) indices.
+  std::vector<std::uint32_t> remove_if(const std::vector<bool> &remove);
+  // Indices in increasing id: the order outputs list the particles in.
+  std::vector<std::uint32_t> id_order() const;
 };
 
 }  // namespace hydrolink::sph

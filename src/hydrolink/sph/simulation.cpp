@@ -5,16 +5,21 @@
 #include "hydrolink/sph/solvers/registry.hpp"
 #include "hydrolink/sph/time_step.hpp"
 
+#include <limits>
+#include <stdexcept>
+#include <tuple>
+
 namespace hydrolink::sph {
 
 Simulation::Simulation(FluidModel model, FluidParticles particles)
     : model_(std::move(model)),
       particles_(std::move(particles)),
       solver_(pressure_solver(model_.solver).make(model_, particles_)),
-      forces_(make_forces(model_, particles_)),
+      forces_(make_forces(model_)),
       grid_(model_.support()),
       equal_masses_(all_equal(particles_.mass)),
-      dt_(model_.max_time_step) {
+      dt_(model_.max_time_step),
+      next_id_(static_cast<std::int64_t>(particles_.size())) {
   slot_.neighbours = profile_.add("neighbours");
   slot_.density = profile_.add("density");
   slot_.divergence_solve = profile_.add("divergence solve");
@@ -33,6 +38,30 @@ void Simulation::restore(FluidParticles particles, const Clock &clock) {
   time_ = clock.time;
   dt_ = clock.dt;
   steps_ = clock.steps;
+  next_id_ = clock.next_id;
+}
+
+void Simulation::add_particles(const FluidParticles &added) {
+  if (added.size() == 0) return;
+  if (next_id_ + static_cast<std::int64_t>(added.size()) > std::numeric_limits<std::int32_t>::max())
+    throw std::overflow_error("more than 2^31 particles have entered the fluid: ids run out");
+  const std::size_t n = particles_.size() + added.size();
+  std::apply([&](auto &...to) {
+    std::apply([&](const auto &...from) { (to.insert(to.end(), from.begin(), from.end()), ...); },
+               added.arrays());
+  }, particles_.arrays());
+  for (std::size_t i = n - added.size(); i < n; ++i)
+    particles_.id[i] = static_cast<std::int32_t>(next_id_++);
+  for (Stage *s : stages()) s->resize(n);
+  equal_masses_ = all_equal(particles_.mass);
+}
+
+void Simulation::remove_particles(const std::vector<bool> &remove) {
+  const std::size_t n = particles_.size();
+  const std::vector<std::uint32_t> keep = particles_.remove_if(remove);
+  if (keep.size() == n) return;
+  for (Stage *s : stages()) s->permute(keep);
+  equal_masses_ = all_equal(particles_.mass);
 }
 
 void Simulation::sort_and_find_neighbors(const BoundaryView &boundary) {

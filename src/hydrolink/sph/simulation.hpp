@@ -14,6 +14,7 @@
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 #include "hydrolink/sph/step_context.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -32,12 +33,20 @@ class Simulation {
     double time = 0.0;
     float dt = 0.0f;  // the last step's, the next step's first guess
     std::size_t steps = 0;
+    std::int64_t next_id = 0;  // the id the next particle to enter gets: ids are never reused
   };
-  Clock clock() const { return {time_, dt_, steps_}; }
+  Clock clock() const { return {time_, dt_, steps_, next_id_}; }
   // The stages that carry state, solver first: what checkpoints save.
   std::vector<const Stage *> stages() const { return stages_of(*this); }
   std::vector<Stage *> stages() { return stages_of(*this); }
   void restore(FluidParticles particles, const Clock &clock);
+
+  // Particles enter (emitters) and leave (sinks) between steps; the stages' arrays follow. Added
+  // particles get fresh ids, in their order in `added`, and the stages' carried state zero.
+  void add_particles(const FluidParticles &added);
+  void remove_particles(const std::vector<bool> &remove);
+  // The particles, to move between steps (emitters drive those in their nozzles).
+  FluidParticles &particles_between_steps() { return particles_; }
 
   // Advances by one step no longer than max_dt. Throws DivergenceError.
   const StepStats &step(const BoundaryView &boundary, double max_dt);
@@ -88,6 +97,7 @@ class Simulation {
   bool equal_masses_;  // of the particles: the fast path of mass_ratio.hpp
   float dt_;
   std::size_t steps_ = 0;
+  std::int64_t next_id_;
 };
 
 }  // namespace hydrolink::sph

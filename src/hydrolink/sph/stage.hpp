@@ -34,6 +34,8 @@ class Stage {
   const std::vector<std::vector<float>> &state() const { return state_; }
   // The particles were reordered: new[i] = old[order[i]].
   void permute(std::span<const std::uint32_t> order);
+  // Particles were appended, n in all now: the arrays in use grow, zero for the new ones.
+  void resize(std::size_t n);
 
  protected:
   explicit Stage(std::size_t state_arrays = 0) : state_(state_arrays) {}

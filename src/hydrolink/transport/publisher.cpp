@@ -136,12 +136,11 @@ struct Publisher::Impl {
     stats.Publish(stat);
   }
 
-  // Points in id order, as the VTK frames: ids are 0..n-1 (particles.hpp).
+  // Points in id order, as the VTK frames.
   void send_particles(const io::Snapshot &s) {
     const sph::FluidParticles &p = s.particles;
     const std::size_t n = p.size();
-    by_id.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) by_id[p.id[i]] = i;
+    by_id = p.id_order();
     std::string &data = *cloud.mutable_data();
     data.resize(n * kPointStep);
     char *out = data.data();

@@ -34,12 +34,11 @@ struct ForceEntry {
   std::string_view doc;
   ParameterTable parameters;
   // Null when the world leaves the force off.
-  std::unique_ptr<Force> (*make)(const FluidModel &, const FluidParticles &);
+  std::unique_ptr<Force> (*make)(const FluidModel &);
 };
 
 std::span<const ForceEntry> forces();
 // The forces the world turns on, in the order of forces().
-std::vector<std::unique_ptr<Force>> make_forces(const FluidModel &model,
-                                                const FluidParticles &particles);
+std::vector<std::unique_ptr<Force>> make_forces(const FluidModel &model);
 
 }  // namespace hydrolink::sph

@@ -17,11 +17,10 @@ constexpr ForceEntry kForces[] = {entry<Viscosity>(), entry<Xsph>()};
 
 std::span<const ForceEntry> forces() { return kForces; }
 
-std::vector<std::unique_ptr<Force>> make_forces(const FluidModel &model,
-                                                const FluidParticles &particles) {
+std::vector<std::unique_ptr<Force>> make_forces(const FluidModel &model) {
   std::vector<std::unique_ptr<Force>> out;
   for (const ForceEntry &e : kForces)
-    if (auto force = e.make(model, particles)) out.push_back(std::move(force));
+    if (auto force = e.make(model)) out.push_back(std::move(force));
   return out;
 }
 

@@ -23,10 +23,11 @@ float largest_time_step(const FluidModel &m) {
 std::vector<std::string_view> viscosity_method_names() { return {"auto", "explicit", "implicit"}; }
 std::vector<std::string_view> wall_friction_names() { return {"plain", "no_slip"}; }
 
-std::unique_ptr<Force> Viscosity::make(const FluidModel &model, const FluidParticles &p) {
-  if (std::all_of(p.viscosity.begin(), p.viscosity.end(), [](float nu) { return nu == 0.0f; }))
+std::unique_ptr<Force> Viscosity::make(const FluidModel &model) {
+  const std::vector<float> &fluids = model.viscosity;
+  if (std::all_of(fluids.begin(), fluids.end(), [](float nu) { return nu == 0.0f; }))
     return nullptr;
-  const float nu = *std::max_element(p.viscosity.begin(), p.viscosity.end());
+  const float nu = *std::max_element(fluids.begin(), fluids.end());
   const float dt = largest_time_step(model);
   const float number = nu * dt / (model.diameter() * model.diameter());
   const std::string method = model.parameters.choice(kMethod);

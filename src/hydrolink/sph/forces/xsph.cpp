@@ -2,7 +2,7 @@
 
 namespace hydrolink::sph {
 
-std::unique_ptr<Force> Xsph::make(const FluidModel &model, const FluidParticles &) {
+std::unique_ptr<Force> Xsph::make(const FluidModel &model) {
   const auto c = static_cast<float>(model.parameters.number(kCoefficient));
   if (c == 0.0f) return nullptr;
   return std::make_unique<Xsph>(c);

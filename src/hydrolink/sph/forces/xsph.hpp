@@ -18,7 +18,7 @@ class Xsph final : public Force {
       "XSPH velocity smoothing coefficient c. 0 turns it off."};
   static constexpr Parameter kTable[] = {kCoefficient};
 
-  static std::unique_ptr<Force> make(const FluidModel &model, const FluidParticles &particles);
+  static std::unique_ptr<Force> make(const FluidModel &model);
   explicit Xsph(float coefficient) : coefficient_(coefficient) {}
   std::string_view name() const override { return kName; }
   void apply(StepContext &ctx) override;

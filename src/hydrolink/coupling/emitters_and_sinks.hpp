@@ -1,0 +1,70 @@
+// The fluid's inflow and outflow, applied at the start of each exchange: the sinks take the
+// particles inside them, each emitter drives the layers still in its nozzle and adds the layers
+// due by now (sph/emitter.hpp), from where its link is and moving with it. What it carries from
+// one exchange to the next (layers out and driven, particles emitted and removed) goes into
+// checkpoints.
+#pragma once
+
+#include "hydrolink/rigid/link_state.hpp"
+#include "hydrolink/sph/emitter.hpp"
+#include "hydrolink/sph/simulation.hpp"
+#include "hydrolink/sph/sink.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hydrolink::coupling {
+
+class EmittersAndSinks {
+ public:
+  struct Emitter {
+    sph::EmitterModel model;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in its link's frame, or the world's
+    int link = -1;                                            // -1: the world
+  };
+  // A layer still driven: its particles have ids first_id .. first_id + the emitter's points - 1.
+  // All fields 64-bit, so that checkpoints hold no padding.
+  struct DrivenLayer {
+    std::uint64_t emitter, layer;
+    std::int64_t first_id;
+  };
+  struct State {
+    std::vector<std::uint64_t> layers;  // out so far, per emitter
+    std::vector<DrivenLayer> driven;
+    std::uint64_t emitted = 0, removed = 0;
+    // Layers not emitted because the fluid held max_particles already.
+    std::uint64_t dropped_layers = 0;
+  };
+
+  EmittersAndSinks() = default;
+  EmittersAndSinks(std::vector<Emitter> emitters, std::vector<sph::SinkModel> sinks,
+                   std::size_t max_particles);
+
+  // At fluid.time(), with the links as they stand at the start of the exchange.
+  void apply(sph::Simulation &fluid, std::span<const rigid::LinkState> links);
+
+  bool empty() const { return emitters_.empty() && sinks_.empty(); }
+  const std::vector<Emitter> &emitters() const { return emitters_; }
+  const State &state() const { return state_; }
+  // Throws std::invalid_argument for a state of another number of emitters.
+  void restore(State state);
+  // Energy the last apply() brought in, J: the kinetic energy of the new particles and the work
+  // of driving the layers in the nozzles (the divergence watch counts it as supplied).
+  double emitted_energy() const { return emitted_energy_; }
+
+ private:
+  // The particles it removed.
+  std::size_t remove_sunk(sph::Simulation &fluid) const;
+  // Puts the driven layers back on their paths; returns the work that took, J.
+  double drive(sph::Simulation &fluid, double time, std::span<const sph::EmitterMotion> motions);
+  sph::EmitterMotion motion_of(const Emitter &e, std::span<const rigid::LinkState> links) const;
+
+  std::vector<Emitter> emitters_;
+  std::vector<sph::SinkModel> sinks_;
+  std::size_t max_particles_ = 0;
+  State state_;
+  double emitted_energy_ = 0.0;
+};
+
+}  // namespace hydrolink::coupling

@@ -1,0 +1,221 @@
+// Emitters and sinks: the mass an emitter puts out, and the mass that crosses a plane downstream,
+// against rho A v t, from a fixed nozzle and from one a joint carries sideways; a sink that
+// takes the jet; ids that stay unique while particles enter and leave.
+#include "body_worlds.hpp"
+
+#include "hydrolink/sph/emitter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <set>
+
+namespace hydrolink {
+namespace {
+
+constexpr double kRadius = 0.002, kDiameter = 0.02, kSpeed = 0.5, kRho = 1000.0;
+constexpr double kPlane = 0.03;  // m above the nozzle: where the flux is counted
+constexpr double kSink = 0.12;   // m above the nozzle: the sink's lower face
+
+// A jet of water in zero gravity: a circular emitter at the origin pointing up, a sink across
+// the jet above it, and `models` (a nozzle carrier). `link` puts the emitter on a link.
+std::string jet_world(const std::string &link, const std::string &models) {
+  return fmt::format(R"(<?xml version="1.0"?>
+<sdf version="1.9">
+  <world name="jet">
+    <gravity>0 0 0</gravity>
+    <plugin filename="hydrolink" name="hydrolink::Fluid">
+      <particle_radius>{}</particle_radius>
+      <fluid name="water">
+        <emitter><size>{}</size><speed>{}</speed><start_time>0.02</start_time>{}</emitter>
+        <sink><pose>0 0 {} 0 0 0</pose><size>1 1 0.05</size></sink>
+      </fluid>
+    </plugin>
+{}  </world>
+</sdf>
+)",
+                     kRadius, kDiameter, kSpeed, link, kSink + 0.025, models);
+}
+
+// A collisionless carriage that a prismatic joint drives along x at `speed` from the start.
+std::string carriage(double speed) {
+  return fmt::format(R"(    <model name="carriage">
+      <link name="nozzle">
+        <inertial><mass>1</mass><inertia><ixx>1e-3</ixx><iyy>1e-3</iyy><izz>1e-3</izz></inertia></inertial>
+      </link>
+      <joint name="rail" type="prismatic">
+        <parent>world</parent><child>nozzle</child>
+        <axis><xyz>1 0 0</xyz></axis>
+      </joint>
+      <plugin filename="hydrolink" name="hydrolink::JointVelocity">
+        <ramp_time>0</ramp_time>
+        <joint name="rail"><velocity>{}</velocity></joint>
+      </plugin>
+    </model>
+)",
+                     speed);
+}
+
+struct Flux {
+  double emitted = 0.0, crossed = 0.0;  // kg/s over the window
+  double mean_vx = 0.0;                 // of the particles past the plane at the window's end
+};
+
+// Mass emitted, and mass past the plane (still in the fluid or taken by the sink), between
+// t0 and t1.
+Flux measure(driver::World &world, double t0, double t1) {
+  struct Count {
+    double emitted = 0.0, past = 0.0;
+  } at0, at1;
+  double vx = 0.0;
+  auto count = [&](const driver::World &w) {
+    const auto &p = w.fluid.particles();
+    const double m = p.mass.empty() ? 0.0 : p.mass[0];
+    Count c{m * double(w.flow.state().emitted), m * double(w.flow.state().removed)};
+    vx = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.x[i].z() > kPlane) {
+        c.past += m;
+        vx += p.v[i].x();
+        ++n;
+      }
+    vx /= std::max(n, 1);
+    return c;
+  };
+  bool first = true;
+  testing::run_in_memory(world, t1, [&](const driver::World &w, const sph::StepStats &) {
+    if (first && w.fluid.time() >= t0 - 1e-9) {
+      at0 = count(w);
+      first = false;
+    }
+  });
+  at1 = count(world);
+  const double dt = world.fluid.time() - t0;
+  return {(at1.emitted - at0.emitted) / dt, (at1.past - at0.past) / dt, vx};
+}
+
+double expected_flux() { return kRho * std::numbers::pi / 4.0 * kDiameter * kDiameter * kSpeed; }
+
+// The opening of a 5-diameter circle holds the 21 lattice points whose cells' centres lie in it,
+// and its layers are spaced so that they carry rho0 A per unit length.
+TEST(Emitter, OpeningIsTheLatticeInsideTheCircle) {
+  const double s = 2 * kRadius;
+  const float m = static_cast<float>(kRho * s * s * s);
+  const sph::EmitterModel e = sph::make_emitter(sph::EmitterModel::Opening::circle,
+                                                {5 * s, 0.0}, s, m, static_cast<float>(kRho));
+  EXPECT_EQ(e.points.size(), 21u);
+  for (const auto &q : e.points) EXPECT_LE(q.norm(), 2.5 * s * (1 + 1e-9));
+  const double per_length = e.points.size() * m / e.layer_spacing;
+  std::printf("  %zu points, layer spacing %.4g s, %.6g kg/m per unit length (rho A %.6g)\n",
+              e.points.size(), e.layer_spacing / s, per_length, kRho * e.area);
+  EXPECT_NEAR(per_length, kRho * e.area, 1e-6 * kRho * e.area);
+  const sph::EmitterModel box = sph::make_emitter(sph::EmitterModel::Opening::box,
+                                                  {3 * s, 2 * s}, s, m, static_cast<float>(kRho));
+  EXPECT_EQ(box.points.size(), 6u);
+  EXPECT_NEAR(box.layer_spacing, s, 1e-9);
+}
+
+// Over 0.5 s (58 layers of 21 particles), the mass the nozzle puts out and the mass that passes
+// 3 cm downstream are rho A v within 2 %: one layer more or less is 1.7 %.
+TEST(Emitter, FixedNozzleFluxIsRhoAV) {
+  auto world = driver::build_world(testing::load_text_world(jet_world("", ""), "jet_fixed"));
+  const Flux f = measure(*world, 0.15, 0.65);
+  const double expected = expected_flux();
+  std::printf("  emitted %.5g kg/s, past the plane %.5g kg/s, rho A v %.5g kg/s\n", f.emitted,
+              f.crossed, expected);
+  EXPECT_NEAR(f.emitted, expected, 0.02 * expected);
+  EXPECT_NEAR(f.crossed, expected, 0.02 * expected);
+  EXPECT_GT(world->flow.state().removed, 0u);
+}
+
+// The nozzle rides a joint sideways at 0.3 m/s: the flux relative to it is the same, and the
+// jet's particles keep the carriage's velocity.
+TEST(Emitter, MovingNozzleFluxIsRhoAVAndTheJetKeepsItsVelocity) {
+  const double speed = 0.3;
+  auto world = driver::build_world(testing::load_text_world(
+      jet_world("<link>carriage::nozzle</link>", carriage(speed)), "jet_moving"));
+  const Flux f = measure(*world, 0.15, 0.65);
+  const double expected = expected_flux();
+  std::printf("  emitted %.5g kg/s, past the plane %.5g kg/s, rho A v %.5g kg/s, jet vx %.4g m/s\n",
+              f.emitted, f.crossed, expected, f.mean_vx);
+  EXPECT_NEAR(f.emitted, expected, 0.02 * expected);
+  EXPECT_NEAR(f.crossed, expected, 0.02 * expected);
+  EXPECT_NEAR(f.mean_vx, speed, 0.02 * speed);
+}
+
+// A still nozzle (a solid cylinder) 3 particle diameters over a plate, under gravity. Driven out
+// of the nozzle for one layer spacing, the layers keep the flux rho A v and stay below the tip;
+// emitted and left to the solver, the second layer, between the nozzle's wall and the first
+// layer, was thrown sideways and the run diverged at 0.05 s.
+TEST(Emitter, NozzleCloseOverAPlateRunsAndKeepsItsFlux) {
+  const std::string world = R"(<?xml version="1.0"?>
+<sdf version="1.9">
+  <world name="nozzle">
+    <gravity>0 0 -9.81</gravity>
+    <model name="rig">
+      <static>true</static>
+      <link name="rig">
+        <collision name="plate"><pose>0 0 -0.002 0 0 0</pose>
+          <geometry><box><size>0.03 0.03 0.004</size></box></geometry></collision>
+        <collision name="nozzle"><pose>0 0 0.008 0 0 0</pose>
+          <geometry><cylinder><radius>0.004</radius><length>0.01</length></cylinder></geometry>
+        </collision>
+      </link>
+    </model>
+    <plugin filename="hydrolink" name="hydrolink::Fluid">
+      <particle_radius>0.0005</particle_radius>
+      <fluid name="water">
+        <viscosity>1e-3</viscosity>
+        <emitter><pose>0 0 0.0025 3.14159265 0 0</pose><size>0.004</size><speed>0.02</speed>
+        </emitter>
+      </fluid>
+    </plugin>
+  </world>
+</sdf>
+)";
+  auto w = driver::build_world(testing::load_text_world(world, "jet_nozzle"));
+  double densest = 0.0;
+  const driver::RunTotals totals =
+      testing::run_in_memory(*w, 1.0, [&](const driver::World &, const sph::StepStats &s) {
+        densest = std::max(densest, s.density_error);
+      });
+  const auto &p = w->fluid.particles();
+  const double layer = 12 * p.mass[0];  // the opening holds 12 points
+  const double emitted = double(p.size()) * p.mass[0];
+  const double expected = kRho * std::numbers::pi / 4.0 * 0.004 * 0.004 * 0.02 * 1.0;
+  double highest = 0.0, widest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    highest = std::max(highest, double(p.x[i].z()));
+    widest = std::max(widest, double(p.x[i].head<2>().norm()));
+  }
+  std::printf("  %zu particles, %.4g kg emitted against rho A v t = %.4g kg (one layer: %.3g kg); "
+              "mean density error at most %.3g %% in a step, %zu steps; highest particle %.3g mm, "
+              "farthest from the axis %.3g mm\n",
+              p.size(), emitted, expected, layer, 100 * densest, totals.steps, 1e3 * highest,
+              1e3 * widest);
+  EXPECT_NEAR(emitted, expected, layer);  // the layers out so far: one more or less
+  EXPECT_LT(densest, 0.01);               // the density solve holds the pile incompressible
+  EXPECT_LT(highest, 0.003);              // nothing backs up past the nozzle's tip
+  EXPECT_LT(widest, 0.015);               // or leaves the plate
+}
+
+// Ids stay unique and below the next one to be given while the sink removes particles.
+TEST(Emitter, IdsStayUniqueWhileParticlesEnterAndLeave) {
+  auto world = driver::build_world(testing::load_text_world(jet_world("", ""), "jet_ids"));
+  testing::run_in_memory(*world, 0.4, {});
+  const auto &p = world->fluid.particles();
+  const auto &flow = world->flow.state();
+  ASSERT_GT(flow.removed, 0u);
+  EXPECT_EQ(p.size(), flow.emitted - flow.removed);
+  const std::set<std::int32_t> ids(p.id.begin(), p.id.end());
+  EXPECT_EQ(ids.size(), p.size());
+  EXPECT_LT(*ids.rbegin(), world->fluid.clock().next_id);
+  EXPECT_EQ(world->fluid.clock().next_id, static_cast<std::int64_t>(flow.emitted));
+}
+
+}  // namespace
+}  // namespace hydrolink
