@@ -145,6 +145,11 @@ add_test(NAME cli.determinism_implicit_viscosity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
                  ${_cli_worlds}/viscous_tank.sdf 0.05)
 set_tests_properties(cli.determinism_implicit_viscosity PROPERTIES LABELS unit TIMEOUT 600)
+# Particles entering through an emitter (driven layers, growing arrays) into an implicit solve.
+add_test(NAME cli.determinism_emitter
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
+                 ${PROJECT_SOURCE_DIR}/worlds/honey_pour.sdf 0.3)
+set_tests_properties(cli.determinism_emitter PROPERTIES LABELS unit TIMEOUT 600)
 # A full disk stops a run with exit code 4 and no partial file.
 add_test(NAME cli.full_disk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
@@ -175,7 +180,7 @@ set_tests_properties(cli.resume_implicit_viscosity PROPERTIES LABELS unit TIMEOU
 # threads that wait at a barrier spin; when ctest -j runs other tests on the same cores, a run
 # can then take 20 times longer. Passive waiting changes no result, only the time.
 set_tests_properties(cli.diverge cli.determinism cli.determinism_moving_body
-                     cli.determinism_implicit_viscosity
+                     cli.determinism_implicit_viscosity cli.determinism_emitter
                      PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # The parameter tables of docs/world-format.md are the declarations' (hydrolink parameters).
