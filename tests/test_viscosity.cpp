@@ -1,12 +1,13 @@
 // Viscosity: which method `auto` picks, a block of nu = 100 m^2/s that settles without its
-// energy ever growing, plane Couette flow under a plate and Taylor-Couette flow around a cylinder
-// that hydrolink::JointVelocity drives.
+// energy ever growing, plane Couette flow under a plate, Taylor-Couette flow around a cylinder
+// that hydrolink::JointVelocity drives, and a viscous gravity current against Huppert (1982).
 #include "body_worlds.hpp"
 #include "hydrolink/sph/forces/viscosity.hpp"
 #include "hydrolink/sph/kernel.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -357,6 +358,76 @@ TEST(Viscosity, TaylorCouetteTorquesBalanceAndGrowWithTheLength) {
   for (const Torque &t : {a, b}) EXPECT_NEAR(t.tube, -t.torque, 0.02 * std::abs(t.torque));
   EXPECT_NEAR(b.torque, 2 * a.torque, 0.05 * std::abs(b.torque));  // the ends cancel
   EXPECT_NEAR(omega, shorter.omega, 0.01 * shorter.omega);
+}
+
+// The radius within which 99.5 % of the particles lie, plus one particle radius (the edge of the
+// outermost particles' cells), about the z axis.
+double front_radius(const sph::FluidParticles &p, double particle_radius) {
+  std::vector<double> r;
+  for (const Vec3f &x : p.x) r.push_back(std::hypot(double(x.x()), double(x.y())));
+  std::sort(r.begin(), r.end());
+  return r[static_cast<std::size_t>(0.995 * double(r.size())) - 1] + particle_radius;
+}
+
+// Huppert (1982), J. Fluid Mech. 121: a fixed volume V of viscous fluid released on a no-slip
+// floor spreads, once thin, as r_N = 0.894 (g V^3 t / (3 nu))^(1/8). A cylinder of syrup (20 ml,
+// nu = 0.05 m^2/s, 2 cm radius, 1.6 cm high) at r = 1 mm, every other parameter at its default
+// but the no-slip walls Huppert's floor needs; the front between 6 and 8 s (4 to 3 particles
+// thick by then). Writes huppert_front.csv (t, measured, formula) into the working directory
+// for docs/plot_huppert.sh.
+TEST(Viscosity, AViscousGravityCurrentSpreadsAsHuppertsSimilaritySolution) {
+  const double nu = 0.05, radius = 0.001;
+  const std::string world = fmt::format(R"(<?xml version="1.0"?>
+<sdf version="1.9">
+  <world name="huppert">
+    <gravity>0 0 -9.81</gravity>
+    <model name="floor"><static>true</static><link name="floor">
+      <collision name="floor"><pose>0 0 -0.005 0 0 0</pose>
+        <geometry><box><size>0.14 0.14 0.01</size></box></geometry></collision>
+    </link></model>
+    <plugin filename="hydrolink" name="hydrolink::Fluid">
+      <particle_radius>{}</particle_radius>
+      <wall_friction>no_slip</wall_friction>
+      <fluid name="syrup"><density>1400</density><viscosity>{}</viscosity>
+        <shape><pose>0 0 0.008 0 0 0</pose>
+          <geometry><cylinder><radius>0.02</radius><length>0.016</length></cylinder></geometry>
+        </shape>
+      </fluid>
+    </plugin>
+  </world>
+</sdf>
+)",
+                                        radius, nu);
+  auto w = driver::build_world(testing::load_text_world(world, "huppert"));
+  const auto &p = w->fluid.particles();
+  double volume = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) volume += p.mass[i] / p.rest_density[i];
+  const double g = 9.81;
+  auto huppert = [&](double t) {
+    return 0.894 * std::pow(g * volume * volume * volume * t / (3.0 * nu), 0.125);
+  };
+  std::vector<std::pair<double, double>> fronts;  // (t, r_N) every 0.2 s
+  testing::run_in_memory(*w, 8.0, [&](const driver::World &world, const sph::StepStats &) {
+    const double t = world.fluid.time();
+    if (std::abs(5.0 * t - std::round(5.0 * t)) < 1e-6)
+      fronts.emplace_back(t, front_radius(world.fluid.particles(), radius));
+  });
+  ASSERT_EQ(fronts.size(), 40u);
+  std::printf("  V = %.4g m^3 (%zu particles)\n", volume, p.size());
+  std::ofstream csv("huppert_front.csv");
+  csv << "t,front,huppert\n";
+  for (const auto &[t, r] : fronts) {
+    csv << t << "," << r << "," << huppert(t) << "\n";
+    if (std::abs(t - std::round(t)) < 1e-6)
+      std::printf("    t = %.0f s: front %.2f mm, Huppert %.2f mm (%+.1f %%)\n", t, 1e3 * r,
+                  1e3 * huppert(t), 100.0 * (r / huppert(t) - 1.0));
+  }
+  const auto [t6, r6] = fronts[29];
+  const auto [t8, r8] = fronts.back();
+  const double exponent = std::log(r8 / r6) / std::log(t8 / t6);
+  std::printf("  exponent between %.0f and %.0f s: %.4f (1/8 = 0.125)\n", t6, t8, exponent);
+  EXPECT_NEAR(exponent, 0.125, 0.02);
+  EXPECT_NEAR(r8, huppert(t8), 0.10 * huppert(t8));
 }
 
 }  // namespace
