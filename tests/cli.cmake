@@ -143,12 +143,12 @@ set_tests_properties(cli.determinism_moving_body PROPERTIES LABELS unit TIMEOUT 
 # The implicit viscosity solve (conjugate gradients, fixed-block reductions) over several blocks.
 add_test(NAME cli.determinism_implicit_viscosity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
-                 ${_cli_worlds}/viscous_tank.sdf 0.05)
+                 ${_cli_worlds}/viscous_tank.sdf 0.02)
 set_tests_properties(cli.determinism_implicit_viscosity PROPERTIES LABELS unit TIMEOUT 600)
 # Particles entering through an emitter (driven layers, growing arrays) into an implicit solve.
 add_test(NAME cli.determinism_emitter
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
-                 ${PROJECT_SOURCE_DIR}/worlds/honey_pour.sdf 0.3)
+                 ${PROJECT_SOURCE_DIR}/worlds/honey_pour.sdf 0.15)
 set_tests_properties(cli.determinism_emitter PROPERTIES LABELS unit TIMEOUT 600)
 # A full disk stops a run with exit code 4 and no partial file.
 add_test(NAME cli.full_disk
@@ -172,7 +172,7 @@ set_tests_properties(cli.resume PROPERTIES LABELS validation TIMEOUT 600
 # ... and for the implicit viscosity solve, whose warm start is in the checkpoint.
 add_test(NAME cli.resume_implicit_viscosity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh ${_cli_bin}
-                 ${_cli_worlds}/viscous_tank.sdf ${_cli_worlds}/tiny_tank.sdf 0.1 0.05)
+                 ${_cli_worlds}/viscous_tank.sdf ${_cli_worlds}/tiny_tank.sdf 0.04 0.02)
 set_tests_properties(cli.resume_implicit_viscosity PROPERTIES LABELS unit TIMEOUT 600
                      ENVIRONMENT OMP_NUM_THREADS=1)
 

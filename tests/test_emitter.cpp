@@ -105,16 +105,16 @@ double expected_flux() { return kRho * std::numbers::pi / 4.0 * kDiameter * kDia
 TEST(Emitter, OpeningIsTheLatticeInsideTheCircle) {
   const double s = 2 * kRadius;
   const float m = static_cast<float>(kRho * s * s * s);
-  const sph::EmitterModel e = sph::make_emitter(sph::EmitterModel::Opening::circle,
-                                                {5 * s, 0.0}, s, m, static_cast<float>(kRho));
+  const sph::EmitterModel e = sph::make_emitter(sph::EmitterModel::Opening::circle, {5 * s, 0.0}, s,
+                                                m, static_cast<float>(kRho));
   EXPECT_EQ(e.points.size(), 21u);
   for (const auto &q : e.points) EXPECT_LE(q.norm(), 2.5 * s * (1 + 1e-9));
   const double per_length = e.points.size() * m / e.layer_spacing;
   std::printf("  %zu points, layer spacing %.4g s, %.6g kg/m per unit length (rho A %.6g)\n",
               e.points.size(), e.layer_spacing / s, per_length, kRho * e.area);
   EXPECT_NEAR(per_length, kRho * e.area, 1e-6 * kRho * e.area);
-  const sph::EmitterModel box = sph::make_emitter(sph::EmitterModel::Opening::box,
-                                                  {3 * s, 2 * s}, s, m, static_cast<float>(kRho));
+  const sph::EmitterModel box = sph::make_emitter(sph::EmitterModel::Opening::box, {3 * s, 2 * s},
+                                                  s, m, static_cast<float>(kRho));
   EXPECT_EQ(box.points.size(), 6u);
   EXPECT_NEAR(box.layer_spacing, s, 1e-9);
 }
@@ -192,11 +192,11 @@ TEST(Emitter, NozzleCloseOverAPlateRunsAndKeepsItsFlux) {
     highest = std::max(highest, double(p.x[i].z()));
     widest = std::max(widest, double(p.x[i].head<2>().norm()));
   }
-  std::printf("  %zu particles, %.4g kg emitted against rho A v t = %.4g kg (one layer: %.3g kg); "
-              "mean density error at most %.3g %% in a step, %zu steps; highest particle %.3g mm, "
-              "farthest from the axis %.3g mm\n",
-              p.size(), emitted, expected, layer, 100 * densest, totals.steps, 1e3 * highest,
-              1e3 * widest);
+  std::printf(
+      "  %zu particles, %.4g kg emitted against rho A v t = %.4g kg (one layer: %.3g kg); "
+      "mean density error at most %.3g %% in a step, %zu steps; highest particle %.3g mm, "
+      "farthest from the axis %.3g mm\n",
+      p.size(), emitted, expected, layer, 100 * densest, totals.steps, 1e3 * highest, 1e3 * widest);
   EXPECT_NEAR(emitted, expected, layer);  // the layers out so far: one more or less
   EXPECT_LT(densest, 0.01);               // the density solve holds the pile incompressible
   EXPECT_LT(highest, 0.003);              // nothing backs up past the nozzle's tip

@@ -5,8 +5,8 @@
 
 namespace hydrolink::coupling {
 
-EmittersAndSinks::EmittersAndSinks(std::vector<Emitter> emitters,
-                                   std::vector<sph::SinkModel> sinks, std::size_t max_particles)
+EmittersAndSinks::EmittersAndSinks(std::vector<Emitter> emitters, std::vector<sph::SinkModel> sinks,
+                                   std::size_t max_particles)
     : emitters_(std::move(emitters)), sinks_(std::move(sinks)), max_particles_(max_particles) {
   state_.layers.assign(emitters_.size(), 0);
 }
@@ -84,10 +84,9 @@ void EmittersAndSinks::apply(sph::Simulation &fluid, std::span<const rigid::Link
     const std::uint64_t due = m.layers_due(time);
     std::uint64_t &out = state_.layers[k];
     if (due <= out) continue;
-    const std::size_t room =
-        max_particles_ > fluid.particles().size() + added.size()
-            ? max_particles_ - fluid.particles().size() - added.size()
-            : 0;
+    const std::size_t room = max_particles_ > fluid.particles().size() + added.size()
+                                 ? max_particles_ - fluid.particles().size() - added.size()
+                                 : 0;
     const std::uint64_t fit = std::min<std::uint64_t>(due - out, room / m.points.size());
     // When the fluid is full, the newest layers that fit.
     for (std::uint64_t layer = due - fit; layer < due; ++layer) {

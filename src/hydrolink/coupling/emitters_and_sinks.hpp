@@ -21,7 +21,7 @@ class EmittersAndSinks {
   struct Emitter {
     sph::EmitterModel model;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in its link's frame, or the world's
-    int link = -1;                                            // -1: the world
+    int link = -1;                                           // -1: the world
   };
   // A layer still driven: its particles have ids first_id .. first_id + the emitter's points - 1.
   // All fields 64-bit, so that checkpoints hold no padding.

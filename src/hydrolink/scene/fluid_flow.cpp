@@ -24,16 +24,18 @@ Emitter read_emitter(const PluginElement &e, double particle_radius) {
     const std::vector<double> wh = size->to_numbers("width height");
     for (double x : wh)
       if (!at_least_a_particle.contains(x))
-        size->fail(fmt::format("'{}': each side must be at least one particle diameter, "
-                               "2 * particle_radius = {} m",
-                               size->text(), diameter));
+        size->fail(
+            fmt::format("'{}': each side must be at least one particle diameter, "
+                        "2 * particle_radius = {} m",
+                        size->text(), diameter));
     out.size = {wh[0], wh[1]};
   } else {
     out.size = {size->to_double(), 0.0};
     if (!at_least_a_particle.contains(out.size.x()))
-      size->fail(fmt::format("the diameter {} m must be at least one particle diameter, "
-                             "2 * particle_radius = {} m",
-                             size->text(), diameter));
+      size->fail(
+          fmt::format("the diameter {} m must be at least one particle diameter, "
+                      "2 * particle_radius = {} m",
+                      size->text(), diameter));
   }
   const auto speed = e.child("speed");
   if (!speed) e.fail_missing("speed");
@@ -61,7 +63,8 @@ Sink read_sink(const PluginElement &s) {
   if (!size) s.fail_missing("size");
   out.size = size->to_vec3();
   if (!(out.size.array() > 0.0).all())
-    size->fail("'" + size->text() + "': the box must have a positive size on every axis, or it "
+    size->fail("'" + size->text() +
+               "': the box must have a positive size on every axis, or it "
                "takes nothing");
   return out;
 }

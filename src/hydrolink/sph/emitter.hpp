@@ -25,7 +25,7 @@ namespace hydrolink::sph {
 // Where the emitter is and how its frame moves (a link's, or the world's at rest).
 struct EmitterMotion {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the emitter frame, world
-  Vec3 velocity = Vec3::Zero();                             // of the frame's origin
+  Vec3 velocity = Vec3::Zero();                            // of the frame's origin
   Vec3 angular_velocity = Vec3::Zero();
 };
 
