@@ -16,17 +16,17 @@
 namespace hydrolink::driver {
 namespace {
 
+// The mass of one particle of `fluid` on the lattice of spacing 2 r.
+float particle_mass(const scene::FluidPhase &fluid, const sph::AnyKernel &kernel, double radius) {
+  return static_cast<float>(fluid.density() / sph::lattice_sum(kernel, 2.0 * radius));
+}
+
 // Fills each block with particles on a cubic lattice of spacing 2 r, the outer ones a radius
 // inside the block's faces, and each shape with the points of the same lattice over its bounding
 // box that lie inside it: their cells hold the shape's volume (a lattice aligned with a box's
 // faces fills it as the block of that box), and the outermost sit a radius inside its surface
 // on average. Masses make the lattice's SPH density exactly the rest density, so a fluid starts
 // at rest whatever the kernel.
-// The mass of one particle of `fluid` on the lattice of spacing 2 r.
-float particle_mass(const scene::FluidPhase &fluid, const sph::AnyKernel &kernel, double radius) {
-  return static_cast<float>(fluid.density() / sph::lattice_sum(kernel, 2.0 * radius));
-}
-
 sph::FluidParticles fill_fluids(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
                                 double radius) {
   sph::FluidParticles p;
