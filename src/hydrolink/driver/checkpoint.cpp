@@ -127,7 +127,9 @@ void check_rigid(const Reader &r, const World &world, const std::vector<double> 
   if (!world.rigid && !state.empty()) r.fail("a rigid-body state for a world without links");
   const std::size_t links = world.rigid ? world.config.links.size() : 0;
   const std::size_t joints = world.rigid ? world.config.joints.size() : 0;
-  if (e.wrenches.size() != links) r.fail("the last exchange has another number of links");
+  // Empty before the first exchange.
+  if (!e.wrenches.empty() && e.wrenches.size() != links)
+    r.fail("the last exchange has another number of links");
   for (std::size_t n : {e.joints.size(), e.commands.size(), e.efforts.size()})
     if (n != 0 && n != joints) r.fail("the last exchange has another number of joints");
   const auto in_range = [](const double *x, std::size_t n) {
@@ -150,8 +152,7 @@ void check_rigid(const Reader &r, const World &world, const std::vector<double> 
 
 }  // namespace
 
-void save_checkpoint(const std::filesystem::path &file, const World &world,
-                     const RunPosition &position) {
+std::string checkpoint_bytes(const World &world, const RunPosition &position) {
   Writer w;
   for (char c : kMagic) w.put(c);
   w.put(kVersion);
@@ -184,13 +185,22 @@ void save_checkpoint(const std::filesystem::path &file, const World &world,
   w.put(e.wrenches), w.put(e.joints), w.put(e.commands), w.put(e.efforts);
   w.begin(kRunPosition);
   w.put(position.frames), w.put(position.impulse_sums), w.put(position.interval);
-  const std::string bytes = w.finish();
+  return w.finish();
+}
+
+void save_checkpoint(const std::filesystem::path &file, const World &world,
+                     const RunPosition &position) {
+  const std::string bytes = checkpoint_bytes(world, position);
   io::create_output_directories(file.parent_path());
   io::write_atomically(file, [&](std::ostream &out) { out.write(bytes.data(), bytes.size()); });
 }
 
 RunPosition load_checkpoint(const std::filesystem::path &file, World &world) {
-  Reader r(read_file(file), file.string());
+  return restore_checkpoint(read_file(file), file.string(), world);
+}
+
+RunPosition restore_checkpoint(std::string bytes, const std::string &name, World &world) {
+  Reader r(std::move(bytes), name);
   std::string magic(kMagic.size(), '\0');
   r.take(magic.data(), magic.size());
   if (magic != kMagic) r.fail("it does not start with " + std::string(kMagic));

@@ -32,9 +32,13 @@ struct RunPosition {
 void save_checkpoint(const std::filesystem::path &file, const World &world,
                      const RunPosition &position);
 
-// Restores `world` (built from the same world file, not yet stepped) and returns the run
-// position. Throws
-// InputError naming the file when it is not a checkpoint of this world or is damaged.
+// Restores `world` (built from the same world file, stepped or not) and returns the run
+// position. Throws InputError naming the file when it is not a checkpoint of this world or is
+// damaged.
 RunPosition load_checkpoint(const std::filesystem::path &file, World &world);
+
+// The same in memory (the Python API's save and restore); `name` stands for the file in errors.
+std::string checkpoint_bytes(const World &world, const RunPosition &position);
+RunPosition restore_checkpoint(std::string bytes, const std::string &name, World &world);
 
 }  // namespace hydrolink::driver
