@@ -1,12 +1,15 @@
 #include "hydrolink/control/controllers.hpp"
 
 #include "hydrolink/control/joint_inertia.hpp"
+#include "hydrolink/control/joint_plugin.hpp"
 #include "hydrolink/control/joint_trajectory.hpp"
 #include "hydrolink/control/joint_velocity.hpp"
 #include "hydrolink/control/travelling_wave.hpp"
 #include "hydrolink/scene/sdf_element.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 #include <string_view>
 
 namespace hydrolink::control {
@@ -37,7 +40,13 @@ Factory factory_of(const scene::ModelPlugin &plugin) {
 }  // namespace
 
 Controllers::Controllers(const scene::WorldConfig &config) {
-  for (const scene::Joint &j : config.joints) effort_limits_.push_back(j.effort_limit());
+  for (std::size_t j = 0; j < config.joints.size(); ++j) {
+    effort_limits_.push_back(config.joints[j].effort_limit());
+    target_gains_.push_back(config.joints[j].dofs == 1
+                                ? std::optional(default_pd_gains(effective_inertia(config, j),
+                                                                 config.rigid_step))
+                                : std::nullopt);
+  }
   std::vector<std::string> models;
   for (const scene::ModelPlugin &plugin : config.controllers) {
     const Factory make = factory_of(plugin);
@@ -71,6 +80,19 @@ void Controllers::command(double time, std::span<const JointState> states,
       out[j] = {std::clamp(d.commands[i].effort, -limit, limit), d.commands[i].setpoint};
     }
   }
+  for (const auto &[j, o] : overrides_) {
+    const bool target = o.kind == JointOverride::Kind::kTarget;
+    const double effort = target ? o.gains.value_or(*target_gains_[j]).effort(o.value, o.rate, states[j]) : o.value;
+    out[j] = {std::clamp(effort, -effort_limits_[j], effort_limits_[j]),
+              target ? o.value : std::numeric_limits<double>::quiet_NaN()};
+  }
+}
+
+void Controllers::set_override(std::size_t joint, const JointOverride &command) {
+  if (joint >= target_gains_.size() || !target_gains_[joint])
+    throw std::invalid_argument("only joints with one degree of freedom can be commanded");
+  std::erase_if(overrides_, [&](const auto &o) { return o.first == joint; });
+  overrides_.emplace_back(joint, command);
 }
 
 }  // namespace hydrolink::control
