@@ -14,6 +14,7 @@ option(HYDROLINK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(HYDROLINK_TESTS "Build the tests" ON)
 option(HYDROLINK_BENCH "Build the benchmarks" ON)
 option(HYDROLINK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments the core)" OFF)
+option(HYDROLINK_PYTHON "Build the Python module in build/python/ (pybind11, NumPy)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(sdformat12 REQUIRED)
@@ -94,6 +95,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/simulation.cpp
   src/hydrolink/driver/build.cpp
   src/hydrolink/driver/run.cpp
+  src/hydrolink/driver/session.cpp
   src/hydrolink/driver/progress.cpp
   src/hydrolink/driver/snapshot.cpp
   src/hydrolink/io/frame_writer.cpp
@@ -122,6 +124,30 @@ target_link_libraries(hydrolink_core PUBLIC ignition-transport11::ignition-trans
 add_executable(hydrolink app/main.cpp app/info.cpp app/parameters.cpp)
 target_link_libraries(hydrolink PRIVATE hydrolink_core CLI11::CLI11)
 set_target_properties(hydrolink PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python module (python/, docs/python.md): build/python/hydrolink/, for Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise. Not with the sanitizers, whose
+# runtime a Python interpreter does not load.
+if(HYDROLINK_PYTHON AND NOT HYDROLINK_SANITIZE AND NOT HYDROLINK_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  set_target_properties(hydrolink_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # NO_EXTRAS: no link-time optimisation, which would double the module's link time.
+  pybind11_add_module(hydrolink_python MODULE NO_EXTRAS python/core.cpp)
+  target_link_libraries(hydrolink_python PRIVATE hydrolink_core)
+  set(_python_package ${CMAKE_BINARY_DIR}/python/hydrolink)
+  set_target_properties(hydrolink_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${_python_package})
+  file(GLOB _python_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/hydrolink/*)
+  foreach(_source IN LISTS _python_sources)
+    get_filename_component(_name ${_source} NAME)
+    configure_file(${_source} ${_python_package}/${_name} COPYONLY)
+  endforeach()
+  configure_file(python/_paths.py.in ${_python_package}/_paths.py @ONLY)
+endif()
 
 if(HYDROLINK_TESTS)
   enable_testing()

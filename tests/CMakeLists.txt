@@ -37,6 +37,16 @@ hydrolink_test(test_control unit)
 hydrolink_test(test_transport unit)
 hydrolink_test(test_bgeo unit)
 hydrolink_test(test_checkpoint unit)
+hydrolink_test(test_session unit)
 hydrolink_test(test_rigid_state unit)
 hydrolink_test(test_rigid_world unit)
 include(fuzz_regressions.cmake)
+
+# The Python API (tests/python, pytest from Debian), with the module from build/python.
+if(TARGET hydrolink_python)
+  add_test(NAME python.api
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.api PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HYDROLINK_CLI=$<TARGET_FILE:hydrolink>;OMP_NUM_THREADS=1")
+endif()
