@@ -82,8 +82,14 @@ class World {
   void step(std::optional<double> max_dt) {
     changing([&] { session_->step(max_dt.value_or(std::numeric_limits<double>::infinity())); });
   }
+  // Ctrl-C stops a long advance between two steps (KeyboardInterrupt).
   void advance(double seconds) {
-    changing([&] { session_->advance(seconds); });
+    changing([&] {
+      session_->advance(seconds, [] {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      });
+    });
   }
   py::bytes save() const {
     std::string bytes;

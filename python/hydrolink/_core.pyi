@@ -80,7 +80,8 @@ class World:
         """One coupled exchange (a fluid step and its rigid sub-steps), no longer than max_dt
         and ending no later than the next frame time. Raises DivergenceError."""
     def advance(self, seconds: float) -> None:
-        """Steps until `seconds` more have been simulated; the last step lands on it."""
+        """Steps until `seconds` more have been simulated; the last step lands on it. Ctrl-C
+        stops it between two steps (KeyboardInterrupt)."""
     def particles(self) -> Particles: ...
     def links(self) -> Links: ...
     def joints(self) -> Joints: ...

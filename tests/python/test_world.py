@@ -5,7 +5,9 @@ and HYDROLINK_CLI=build/hydrolink."""
 import filecmp
 import os
 import pathlib
+import signal
 import subprocess
+import threading
 
 import numpy as np
 import pytest
@@ -190,3 +192,15 @@ def test_divergence_raises_with_the_message_of_exit_code_3():
     world = hydrolink.World(str(ROOT / "tests/worlds/diverge.sdf"), threads=1)
     with pytest.raises(hydrolink.DivergenceError, match=r"diverged at t = .*wall check"):
         world.advance(1.0)
+
+
+def test_ctrl_c_stops_a_long_advance_between_steps():
+    world = hydrolink.World(STIRRED, threads=1)
+    world.set_joint_efforts({"stirrer::spin": 0.0})
+    threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        world.advance(1000.0)
+    stopped = world.time
+    assert 0.0 < stopped < 1000.0
+    world.step()  # the world steps on, and the interrupted advance's override is gone
+    assert world.time > stopped and world.joints().effort[0] != 0.0

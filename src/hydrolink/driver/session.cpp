@@ -14,6 +14,12 @@ namespace {
 // Steps land on a time within this of it, as in run().
 double tolerance(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
 
+// Joint overrides hold for one step() or advance(), however it ends (a divergence, Ctrl-C).
+struct ClearOverridesAtExit {
+  control::Controllers &controllers;
+  ~ClearOverridesAtExit() { controllers.clear_overrides(); }
+};
+
 }  // namespace
 
 Session::Session(const std::string &world_file)
@@ -33,22 +39,22 @@ const sph::StepStats &Session::step_until(double limit) {
 
 const sph::StepStats &Session::step(double max_dt) {
   if (!(max_dt > 0.0)) throw std::invalid_argument("step: max_dt must be positive");
-  const sph::StepStats &s = step_until(world_->fluid.time() + max_dt);
-  world_->controllers.clear_overrides();
-  return s;
+  const ClearOverridesAtExit clear{world_->controllers};
+  return step_until(world_->fluid.time() + max_dt);
 }
 
-void Session::advance(double seconds) {
+void Session::advance(double seconds, const std::function<void()> &after_step) {
   if (!(seconds >= 0.0 && std::isfinite(seconds)))
     throw std::invalid_argument("advance: seconds must be finite and not negative");
+  const ClearOverridesAtExit clear{world_->controllers};
   double target = world_->fluid.time() + seconds;
   while (world_->fluid.time() < target - tolerance(target)) {
     // A target on a frame time, up to rounding, is that frame time: advance(1 / rate) then
     // steps exactly as a run does.
     if (std::abs(target - next_frame_time()) <= tolerance(target)) target = next_frame_time();
     step_until(target);
+    if (after_step) after_step();
   }
-  world_->controllers.clear_overrides();
 }
 
 std::string Session::save() const {

@@ -10,6 +10,7 @@
 #include "hydrolink/io/frame_writer.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -31,8 +32,9 @@ class Session {
   // One exchange no longer than max_dt, ending no later than the next output frame time.
   // Throws sph::DivergenceError.
   const sph::StepStats &step(double max_dt = std::numeric_limits<double>::infinity());
-  // Steps until `seconds` more have been simulated (the last step shortened to land on it).
-  void advance(double seconds);
+  // Steps until `seconds` more have been simulated (the last step shortened to land on it),
+  // calling after_step (if any) after each step: an exception from it stops the advance.
+  void advance(double seconds, const std::function<void()> &after_step = {});
 
   // The whole state as bytes (a checkpoint), and back. restore() throws InputError for bytes
   // that are not a state of this world.
