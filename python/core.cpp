@@ -112,7 +112,7 @@ class World {
   }
 
   Particles particles(const py::object &self) {
-    // Views handed out since the last change share one owner, so that one detach frees them all.
+    // Views handed out since the last change share one owner: one detach serves them all.
     py::object memory = views_ ? views_() : py::none();
     if (memory.is_none()) {
       memory = py::cast(ParticleMemory{self, std::nullopt});

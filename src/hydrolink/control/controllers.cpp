@@ -82,7 +82,8 @@ void Controllers::command(double time, std::span<const JointState> states,
   }
   for (const auto &[j, o] : overrides_) {
     const bool target = o.kind == JointOverride::Kind::kTarget;
-    const double effort = target ? o.gains.value_or(*target_gains_[j]).effort(o.value, o.rate, states[j]) : o.value;
+    const double effort =
+        target ? o.gains.value_or(*target_gains_[j]).effort(o.value, o.rate, states[j]) : o.value;
     out[j] = {std::clamp(effort, -effort_limits_[j], effort_limits_[j]),
               target ? o.value : std::numeric_limits<double>::quiet_NaN()};
   }
