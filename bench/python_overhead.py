@@ -7,9 +7,10 @@
 Runs the world for --seconds simulated seconds, alternately with `build/hydrolink run` (its
 summary's wall_time_s: stepping only, output excluded) and with hydrolink.World.advance()
 (timed around the stepping alone), --rounds times each, and prints the wall times and their
-ratio. --control-rate R steps from Python in R calls per simulated second, each setting every
-joint's target first, as a control loop does. The two runs take the same steps: the Python
-test suite checks that they write the same bytes.
+ratio per step. --control-rate R steps from Python in R calls per simulated second, each
+setting every joint's target first, as a control loop does; steps then also end on those
+times, so there are more of them. Without it the two runs take the same steps (the Python test
+suite checks that they write the same bytes).
 """
 
 import argparse
@@ -43,7 +44,7 @@ def python_seconds(world, seconds, threads, control_rate):
             w.advance(1.0 / control_rate)
     else:
         w.advance(seconds)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, w.steps
 
 
 def main():
@@ -58,13 +59,17 @@ def main():
     for _ in range(args.rounds):
         wall, steps, particles = cli_seconds(args.world, args.seconds, args.threads)
         cli.append(wall)
-        py.append(python_seconds(args.world, args.seconds, args.threads, args.control_rate))
+        seconds, py_steps = python_seconds(args.world, args.seconds, args.threads,
+                                           args.control_rate)
+        py.append(seconds)
         print(f"cli {wall:.3f} s, python {py[-1]:.3f} s", flush=True)
     best_cli, best_py = min(cli), min(py)
-    print(f"{args.world}: {particles} fluid particles, {steps} steps, {args.threads} thread(s)")
-    print(f"command line: {best_cli:.3f} s ({particles * steps / best_cli / 1e6:.3f} M "
-          f"particle-steps/s); Python: {best_py:.3f} s ({particles * steps / best_py / 1e6:.3f} "
-          f"M); Python / command line = {best_py / best_cli:.4f} (best of {args.rounds} each)")
+    cli_rate = particles * steps / best_cli / 1e6
+    py_rate = particles * py_steps / best_py / 1e6
+    print(f"{args.world}: {particles} fluid particles, {args.threads} thread(s)")
+    print(f"command line: {steps} steps in {best_cli:.3f} s, {cli_rate:.3f} M particle-steps/s; "
+          f"Python: {py_steps} steps in {best_py:.3f} s, {py_rate:.3f} M; cost per step, "
+          f"Python / command line = {cli_rate / py_rate:.4f} (best of {args.rounds} each)")
 
 
 if __name__ == "__main__":

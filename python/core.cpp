@@ -77,7 +77,8 @@ class World {
 
   double time() const { return session_->world().fluid.time(); }
   double dt() const { return session_->world().fluid.clock().dt; }
-  const scene::WorldConfig &config() const { return session_->world().config; }
+  const driver::World &world() const { return session_->world(); }
+  const scene::WorldConfig &config() const { return world().config; }
 
   void step(std::optional<double> max_dt) {
     changing([&] { session_->step(max_dt.value_or(std::numeric_limits<double>::infinity())); });
@@ -282,6 +283,9 @@ PYBIND11_MODULE(_core, m) {
            "threads of this world's steps (default: OMP_NUM_THREADS, else all cores)")
       .def_property_readonly("time", &World::time, "Simulated time, s")
       .def_property_readonly("dt", &World::dt, "The last step's time step, s")
+      .def_property_readonly(
+          "steps", [](const World &w) { return w.world().fluid.steps(); },
+          "Fluid steps (exchanges) taken since t = 0")
       .def_property_readonly(
           "frame_rate", [](const World &w) { return w.config().output.rate; },
           "The world's <output><rate>, frames per simulated second")

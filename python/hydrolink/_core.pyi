@@ -68,6 +68,9 @@ class World:
     def dt(self) -> float:
         """The last step's time step, s."""
     @property
+    def steps(self) -> int:
+        """Fluid steps (coupled exchanges) taken since t = 0."""
+    @property
     def frame_rate(self) -> float:
         """The world's <output><rate>, frames per simulated second."""
     @property
