@@ -48,6 +48,12 @@ struct Joints {
   py::array position, velocity, effort;
 };
 
+// "model::link" or "model::joint", as the world file scopes them.
+template <class Item>
+std::string scoped_name(const Item &item) {
+  return item.model + "::" + item.name;
+}
+
 // A read-only array over `data`, kept alive by `base`.
 template <class T>
 py::array view(const T *data, std::vector<py::ssize_t> shape, const py::object &base) {
@@ -75,8 +81,8 @@ class World {
       if (config().joints[j].dofs == 1) joints_.push_back(j);
   }
 
-  double time() const { return session_->world().fluid.time(); }
-  double dt() const { return session_->world().fluid.clock().dt; }
+  double time() const { return world().fluid.time(); }
+  double dt() const { return world().fluid.clock().dt; }
   const driver::World &world() const { return session_->world(); }
   const scene::WorldConfig &config() const { return world().config; }
 
@@ -119,7 +125,7 @@ class World {
       memory = py::cast(ParticleMemory{self, std::nullopt});
       views_ = py::weakref(memory);
     }
-    const sph::FluidParticles &p = session_->world().fluid.particles();
+    const sph::FluidParticles &p = world().fluid.particles();
     const auto n = static_cast<py::ssize_t>(p.size());
     static_assert(sizeof(Vec3f) == 3 * sizeof(float));
     const auto *x = reinterpret_cast<const float *>(p.x.data());
@@ -133,14 +139,14 @@ class World {
   }
 
   Links links() const {
-    const driver::World &w = session_->world();
+    const driver::World &w = world();
     std::vector<rigid::LinkState> states;
     if (w.rigid) w.rigid->read_links(states);
     const std::size_t k = states.size();
     Links out;
     std::vector<double> x, q, v, omega, f, tau;
     for (std::size_t i = 0; i < k; ++i) {
-      out.names.push_back(config().links[i].model + "::" + config().links[i].name);
+      out.names.push_back(scoped_name(config().links[i]));
       const Eigen::Quaterniond r(states[i].pose.rotation());
       const Vec3 p = states[i].pose.translation();
       x.insert(x.end(), p.data(), p.data() + 3);
@@ -161,13 +167,13 @@ class World {
   }
 
   Joints joints() const {
-    const driver::World &w = session_->world();
+    const driver::World &w = world();
     std::vector<rigid::JointState> states;
     if (w.rigid) w.rigid->read_joints(states);
     Joints out;
     std::vector<double> x, v, effort;
     for (std::size_t j : joints_) {
-      out.names.push_back(config().joints[j].model + "::" + config().joints[j].name);
+      out.names.push_back(scoped_name(config().joints[j]));
       x.push_back(j < states.size() ? states[j].position : 0.0);
       v.push_back(j < states.size() ? states[j].velocity : 0.0);
       effort.push_back(j < w.exchange.efforts.size() ? w.exchange.efforts[j] : 0.0);
@@ -231,9 +237,9 @@ class World {
   std::size_t joint_named(const std::string &name) const {
     std::string known;
     for (std::size_t j : joints_) {
-      const scene::Joint &joint = config().joints[j];
-      if (name == joint.model + "::" + joint.name) return j;
-      known += (known.empty() ? "" : ", ") + joint.model + "::" + joint.name;
+      const std::string joint = scoped_name(config().joints[j]);
+      if (name == joint) return j;
+      known += (known.empty() ? "" : ", ") + joint;
     }
     throw py::key_error("no joint '" + name + "' with one degree of freedom (joints: " + known +
                         ")");
