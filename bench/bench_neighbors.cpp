@@ -37,12 +37,16 @@ void BM_FindNeighbors(benchmark::State &state) {
   walls.grids[0] = {&boundary_grid, 0};
   hydrolink::sph::Neighbors nb;
   const hydrolink::sph::CubicKernel kernel(h);
-  for (auto _ : state) {
+  const auto search = [&] {
     const auto order = grid.sort_order(x);
     std::vector<Vec3f> sorted(x.size());
     for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = x[order[i]];
     grid.index(sorted);
     hydrolink::sph::find_neighbors(kernel, sorted, mass, grid, walls, nb);
+  };
+  search();  // untimed: in a simulation the pair buffers have their size from the steps before
+  for (auto _ : state) {
+    search();
     benchmark::DoNotOptimize(nb.fluid.pair_count());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(x.size()));

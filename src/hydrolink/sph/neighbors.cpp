@@ -9,14 +9,14 @@ namespace hydrolink::sph {
 template <class Pair>
 std::size_t PairLists<Pair>::pair_count() const {
   std::size_t n = 0;
-  for (const auto &b : buffers_) n += b.size();
+  for (const Buffer &b : buffers_) n += b.size();
   return n;
 }
 
 template <class Pair>
 void PairLists<Pair>::reset(std::size_t particles, int threads) {
   buffers_.resize(threads);
-  for (auto &b : buffers_) b.clear();
+  for (Buffer &b : buffers_) b.clear();
   thread_.resize(particles);
   first_.resize(particles);
   count_.assign(particles, 0);
@@ -40,58 +40,6 @@ void PairLists<Pair>::finish() {  // buffers stop growing: pointers are stable f
 template class PairLists<FluidPair>;
 template class PairLists<BoundaryPair>;
 
-namespace {
-
-// The points of the 27 cells around a cell in flat coordinate arrays, so that the distances from
-// a particle to all of them are one vectorised loop; selecting the close ones follows.
-class Candidates {
- public:
-  void clear() { n_ = 0; }
-
-  // Adds the points of grid's cells around c; grid index j is point first + j.
-  void gather(const CellGrid &grid, CellCoord c, std::span<const Vec3f> points,
-              std::uint32_t first = 0) {
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const IndexRange r = grid.find({c.x + dx, c.y + dy, c.z + dz});
-          reserve(n_ + (r.end - r.begin));
-          for (std::uint32_t j = first + r.begin; j < first + r.end; ++j, ++n_) {
-            x_[n_] = points[j].x(), y_[n_] = points[j].y(), z_[n_] = points[j].z();
-            index_[n_] = j;
-          }
-        }
-  }
-
-  // Appends {j, d^2} for every candidate j != self closer than sqrt(h2) to p; returns how many.
-  template <class Pair>
-  std::uint32_t append_within(const Vec3f &p, float h2, std::uint32_t self,
-                              std::vector<Pair> &pairs) {
-    const float px = p.x(), py = p.y(), pz = p.z();
-    float *__restrict d2 = d2_.data();
-    const float *__restrict x = x_.data(), *__restrict y = y_.data(), *__restrict z = z_.data();
-    for (std::uint32_t k = 0; k < n_; ++k) {
-      const float dx = px - x[k], dy = py - y[k], dz = pz - z[k];
-      d2[k] = dx * dx + dy * dy + dz * dz;
-    }
-    const std::size_t first = pairs.size();
-    for (std::uint32_t k = 0; k < n_; ++k)
-      if (d2[k] < h2 && index_[k] != self) pairs.push_back({index_[k], d2[k], 0.0f});
-    return static_cast<std::uint32_t>(pairs.size() - first);
-  }
-
- private:
-  void reserve(std::size_t n) {
-    if (n <= x_.size()) return;
-    const std::size_t size = 2 * n + 64;
-    x_.resize(size), y_.resize(size), z_.resize(size), d2_.resize(size), index_.resize(size);
-  }
-  std::uint32_t n_ = 0;
-  std::vector<float> x_, y_, z_, d2_;
-  std::vector<std::uint32_t> index_;
-};
-
-}  // namespace
 
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
@@ -100,6 +48,7 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
   const int threads = omp_get_max_threads();
   out.fluid.reset(x.size(), threads);
   out.boundary.reset(x.size(), threads);
+  out.candidates.resize(2 * threads);
   const auto cells = static_cast<std::int64_t>(fluid_grid.cell_count());
   constexpr std::uint32_t kNotAFluidParticle = ~0u;
 #pragma omp parallel
@@ -107,7 +56,7 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
     const int t = omp_get_thread_num();
     auto &fluid_pairs = out.fluid.buffer(t);
     auto &boundary_pairs = out.boundary.buffer(t);
-    Candidates fluid, boundary;
+    Candidates &fluid = out.candidates[2 * t], &boundary = out.candidates[2 * t + 1];
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < cells; ++k) {
       const CellCoord c = fluid_grid.cell_coord(k);
@@ -119,7 +68,7 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
       const IndexRange own = fluid_grid.cell_range(k);
       for (std::uint32_t i = own.begin; i < own.end; ++i) {
         // The pairs hold d^2 in their factor slot until the kernel is evaluated over them.
-        const auto first_fluid = static_cast<std::uint32_t>(fluid_pairs.size());
+        const std::uint32_t first_fluid = fluid_pairs.size();
         const std::uint32_t nf = fluid.append_within(x[i], h2, i, fluid_pairs);
         for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + nf; q != e; ++q) {
           const float r = std::sqrt(q->mass_grad_factor);
@@ -128,7 +77,7 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
         }
         out.fluid.record(i, t, first_fluid, nf);
 
-        const auto first_boundary = static_cast<std::uint32_t>(boundary_pairs.size());
+        const std::uint32_t first_boundary = boundary_pairs.size();
         const std::uint32_t nb =
             boundary.append_within(x[i], h2, kNotAFluidParticle, boundary_pairs);
         for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + nb; q != e; ++q) {

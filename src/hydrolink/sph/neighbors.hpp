@@ -5,10 +5,13 @@
 #pragma once
 
 #include "hydrolink/sph/boundary_view.hpp"
+#include "hydrolink/sph/candidates.hpp"
 #include "hydrolink/sph/cell_grid.hpp"
 #include "hydrolink/sph/types.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -35,14 +38,41 @@ class PairLists {
   std::size_t particle_count() const { return count_.size(); }
   std::size_t pair_count() const;
 
+  // A thread's pairs. Storage grows ahead of use so that candidates can be written before they
+  // are selected, without a branch per candidate: append() commits only the selected ones.
+  class Buffer {
+   public:
+    std::uint32_t size() const { return size_; }
+    Pair *data() { return storage_.get(); }
+    const Pair *data() const { return storage_.get(); }
+    // Room for n more pairs after the committed ones; valid until the next call. Growth leaves
+    // the new room uninitialised: it is written before it is read.
+    Pair *reserve_more(std::size_t n) {
+      if (capacity_ < size_ + n) {
+        capacity_ = 2 * (size_ + n) + 64;
+        auto grown = std::make_unique_for_overwrite<Pair[]>(capacity_);
+        std::copy_n(storage_.get(), size_, grown.get());
+        storage_ = std::move(grown);
+      }
+      return storage_.get() + size_;
+    }
+    void commit(std::uint32_t n) { size_ += n; }
+    void clear() { size_ = 0; }
+
+   private:
+    std::unique_ptr<Pair[]> storage_;
+    std::size_t capacity_ = 0;
+    std::uint32_t size_ = 0;
+  };
+
   // Filled by find_neighbors(): one buffer per thread, each particle's pairs contiguous.
   void reset(std::size_t particles, int threads);
-  std::vector<Pair> &buffer(int thread) { return buffers_[thread]; }
+  Buffer &buffer(int thread) { return buffers_[thread]; }
   void record(std::size_t i, int thread, std::uint32_t first, std::uint32_t count);
   void finish();
 
  private:
-  std::vector<std::vector<Pair>> buffers_;
+  std::vector<Buffer> buffers_;
   std::vector<int> thread_;
   std::vector<std::uint32_t> first_, count_;
   std::vector<const Pair *> begin_;
@@ -51,6 +81,7 @@ class PairLists {
 struct Neighbors {
   PairLists<FluidPair> fluid;
   PairLists<BoundaryPair> boundary;
+  std::vector<Candidates> candidates;  // scratch: fluid and boundary, per thread
 };
 
 template <class Kernel>
