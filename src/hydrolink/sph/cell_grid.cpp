@@ -97,20 +97,20 @@ void CellGrid::index(std::span<const Vec3f> points) {
   }
   const std::uint32_t capacity = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2));
   mask_ = capacity - 1;
-  table_.assign(capacity, 0);
+  table_.assign(capacity, {});
   for (std::uint32_t k = 0; k < cells_.size(); ++k) {
     std::uint32_t s = hash(cells_[k].coord) & mask_;
-    while (table_[s] != 0) s = (s + 1) & mask_;
-    table_[s] = k + 1;
+    while (table_[s].cell != 0) s = (s + 1) & mask_;
+    table_[s] = {cells_[k].coord, k + 1};
   }
 }
 
 IndexRange CellGrid::find(CellCoord c) const {
   if (cells_.empty()) return {};
   for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
-    const std::uint32_t k = table_[s];
-    if (k == 0) return {};
-    if (cells_[k - 1].coord == c) return cells_[k - 1].range;
+    const Slot &slot = table_[s];
+    if (slot.cell == 0) return {};
+    if (slot.coord == c) return cells_[slot.cell - 1].range;
   }
 }
 

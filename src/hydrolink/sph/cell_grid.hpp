@@ -47,8 +47,14 @@ class CellGrid {
     IndexRange range;
   };
   float cell_size_, inv_cell_size_;
+  // A slot holds its cell's coordinates, so that a lookup, hit or miss, reads one array; most
+  // lookups near walls and free surfaces miss.
+  struct Slot {
+    CellCoord coord;
+    std::uint32_t cell;  // index into cells_ + 1, 0 = empty slot
+  };
   std::vector<Cell> cells_;
-  std::vector<std::uint32_t> table_;  // cell index + 1, 0 = empty slot
+  std::vector<Slot> table_;
   std::uint32_t mask_ = 0;
   // sort scratch
   std::vector<std::uint64_t> keys_, keys_tmp_;
