@@ -32,6 +32,9 @@ find_package(ignition-transport11 REQUIRED)
 find_package(ignition-msgs8 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Nothing reads errno after a maths call; without the errno path sqrt is one instruction and
+# loops over pair distances vectorise. Results are unchanged.
+add_compile_options(-fno-math-errno)
 # Eigen's alignment is part of its ABI, and libdart (built for generic x86-64) has 16 bytes.
 # Eigen code compiled here with -march=native would otherwise assume 32 or 64 (AVX, AVX-512)
 # of matrices DART allocates, and libdart calls such code: an Eigen template that hydrolink

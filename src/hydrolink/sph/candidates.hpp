@@ -36,9 +36,12 @@ class Candidates {
         }
   }
 
-  // Appends {j, d^2} for every candidate j != self closer than sqrt(h2) to p; returns how many.
-  template <class Buffer>
-  std::uint32_t append_within(const Vec3f &p, float h2, std::uint32_t self, Buffer &pairs) {
+  // Appends {j, weight_j grad_factor, weight_j W} for every candidate j != self closer than the
+  // kernel's support to p, in candidate order; returns how many. weight is m_j for fluid pairs,
+  // V_b for boundary pairs.
+  template <class Kernel, class Buffer>
+  std::uint32_t append_within(const Kernel &kernel, const Vec3f &p, std::uint32_t self,
+                              std::span<const float> weight, Buffer &pairs) {
     const float px = p.x(), py = p.y(), pz = p.z();
     float *__restrict d2 = d2_.data();
     const float *__restrict x = x_.data(), *__restrict y = y_.data(), *__restrict z = z_.data();
@@ -46,9 +49,20 @@ class Candidates {
       const float dx = px - x[k], dy = py - y[k], dz = pz - z[k];
       d2[k] = dx * dx + dy * dy + dz * dz;
     }
-    const std::uint32_t selected = select(h2, self);
+    const std::uint32_t selected = select(kernel.support() * kernel.support(), self);
+    // The kernel over the selected distances, in flat arrays so that the loop vectorises.
+    const float *__restrict picked_d2 = picked_d2_.data();
+    float *__restrict factor = factor_.data(), *__restrict value = value_.data();
+    for (std::uint32_t k = 0; k < selected; ++k) {
+      const float r = std::sqrt(picked_d2[k]);
+      factor[k] = kernel.gradient_factor(r);
+      value[k] = kernel.value(r);
+    }
     auto *__restrict out = pairs.reserve_more(selected);
-    for (std::uint32_t k = 0; k < selected; ++k) out[k] = {picked_index_[k], picked_d2_[k], 0.0f};
+    for (std::uint32_t k = 0; k < selected; ++k) {
+      const std::uint32_t j = picked_index_[k];
+      out[k] = {j, weight[j] * factor[k], weight[j] * value[k]};
+    }
     pairs.commit(selected);
     return selected;
   }
@@ -89,11 +103,11 @@ class Candidates {
   void reserve(std::size_t n) {
     if (n <= x_.size()) return;
     const std::size_t size = 2 * n + 64;  // at least 16 over n: select() stores whole vectors
-    for (auto *v : {&x_, &y_, &z_, &d2_, &picked_d2_}) v->resize(size);
+    for (auto *v : {&x_, &y_, &z_, &d2_, &picked_d2_, &factor_, &value_}) v->resize(size);
     index_.resize(size), picked_index_.resize(size);
   }
   std::uint32_t n_ = 0;
-  std::vector<float> x_, y_, z_, d2_, picked_d2_;
+  std::vector<float> x_, y_, z_, d2_, picked_d2_, factor_, value_;
   std::vector<std::uint32_t> index_, picked_index_;
 };
 

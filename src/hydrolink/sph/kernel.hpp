@@ -24,22 +24,24 @@ class CubicKernel {
 
   float support() const { return h_; }
 
+  // Both pieces are evaluated and one is selected, without branches, so that loops over many
+  // distances vectorise.
   float value(float r) const {
     const float q = r * inv_h_;
-    if (q >= 1.0f) return 0.0f;
-    if (q <= 0.5f) return k_ * (6.0f * q * q * (q - 1.0f) + 1.0f);
     const float s = 1.0f - q;
-    return k_ * 2.0f * s * s * s;
+    const float inner = k_ * (6.0f * q * q * (q - 1.0f) + 1.0f);
+    const float outer = k_ * 2.0f * s * s * s;
+    return q >= 1.0f ? 0.0f : q <= 0.5f ? inner : outer;
   }
 
   // (dW/dr) / r, so that grad W(r) = gradient_factor(|r|) * r.
   float gradient_factor(float r) const {
     const float q = r * inv_h_;
-    if (q >= 1.0f || r < 1e-9f * h_) return 0.0f;
-    const float scale = inv_h_ / r;
-    if (q <= 0.5f) return l_ * q * (3.0f * q - 2.0f) * scale;
     const float s = 1.0f - q;
-    return -l_ * s * s * scale;
+    const float scale = inv_h_ / r;
+    const float inner = l_ * q * (3.0f * q - 2.0f) * scale;
+    const float outer = -l_ * s * s * scale;
+    return (q >= 1.0f) | (r < 1e-9f * h_) ? 0.0f : q <= 0.5f ? inner : outer;
   }
 
   Vec3f gradient(const Vec3f &r) const { return gradient_factor(r.norm()) * r; }
@@ -58,18 +60,16 @@ class WendlandKernel {
   // W = k (1-q)^4 (1+4q)
   float value(float r) const {
     const float q = r * inv_h_;
-    if (q >= 1.0f) return 0.0f;
     const float s = 1.0f - q;
     const float s2 = s * s;
-    return k_ * s2 * s2 * (1.0f + 4.0f * q);
+    return q >= 1.0f ? 0.0f : k_ * s2 * s2 * (1.0f + 4.0f * q);
   }
 
   // dW/dq = -20 k q (1-q)^3; returns (dW/dr) / r.
   float gradient_factor(float r) const {
     const float q = r * inv_h_;
-    if (q >= 1.0f || r < 1e-9f * h_) return 0.0f;
     const float s = 1.0f - q;
-    return -20.0f * k_ * s * s * s * inv_h_ * inv_h_;
+    return (q >= 1.0f) | (r < 1e-9f * h_) ? 0.0f : -20.0f * k_ * s * s * s * inv_h_ * inv_h_;
   }
 
   Vec3f gradient(const Vec3f &r) const { return gradient_factor(r.norm()) * r; }

@@ -44,7 +44,6 @@ template class PairLists<BoundaryPair>;
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
                     const CellGrid &fluid_grid, const BoundaryView &boundary_view, Neighbors &out) {
-  const float h2 = kernel.support() * kernel.support();
   const int threads = omp_get_max_threads();
   out.fluid.reset(x.size(), threads);
   out.boundary.reset(x.size(), threads);
@@ -67,24 +66,12 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
         if (g.grid) boundary.gather(*g.grid, c, boundary_view.x, g.first);
       const IndexRange own = fluid_grid.cell_range(k);
       for (std::uint32_t i = own.begin; i < own.end; ++i) {
-        // The pairs hold d^2 in their factor slot until the kernel is evaluated over them.
         const std::uint32_t first_fluid = fluid_pairs.size();
-        const std::uint32_t nf = fluid.append_within(x[i], h2, i, fluid_pairs);
-        for (FluidPair *q = fluid_pairs.data() + first_fluid, *e = q + nf; q != e; ++q) {
-          const float r = std::sqrt(q->mass_grad_factor);
-          q->mass_grad_factor = mass[q->j] * kernel.gradient_factor(r);
-          q->mass_kernel = mass[q->j] * kernel.value(r);
-        }
+        const std::uint32_t nf = fluid.append_within(kernel, x[i], i, mass, fluid_pairs);
         out.fluid.record(i, t, first_fluid, nf);
-
         const std::uint32_t first_boundary = boundary_pairs.size();
-        const std::uint32_t nb =
-            boundary.append_within(x[i], h2, kNotAFluidParticle, boundary_pairs);
-        for (BoundaryPair *q = boundary_pairs.data() + first_boundary, *e = q + nb; q != e; ++q) {
-          const float r = std::sqrt(q->volume_grad_factor);
-          q->volume_grad_factor = boundary_view.volume[q->b] * kernel.gradient_factor(r);
-          q->volume_kernel = boundary_view.volume[q->b] * kernel.value(r);
-        }
+        const std::uint32_t nb = boundary.append_within(kernel, x[i], kNotAFluidParticle,
+                                                        boundary_view.volume, boundary_pairs);
         out.boundary.record(i, t, first_boundary, nb);
       }
     }
