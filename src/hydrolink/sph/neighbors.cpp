@@ -56,7 +56,9 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
     auto &fluid_pairs = out.fluid.buffer(t);
     auto &boundary_pairs = out.boundary.buffer(t);
     Candidates &fluid = out.candidates[2 * t], &boundary = out.candidates[2 * t + 1];
-#pragma omp for schedule(static)
+    // Cells next to walls have many more candidates than the rest: chunks handed out as threads
+    // come free balance them. The pairs do not depend on which thread finds them.
+#pragma omp for schedule(dynamic, 32)
     for (std::int64_t k = 0; k < cells; ++k) {
       const CellCoord c = fluid_grid.cell_coord(k);
       fluid.clear();
