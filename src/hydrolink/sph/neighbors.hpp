@@ -38,8 +38,8 @@ class PairLists {
   std::size_t particle_count() const { return count_.size(); }
   std::size_t pair_count() const;
 
-  // A thread's pairs. Storage grows ahead of use so that candidates can be written before they
-  // are selected, without a branch per candidate: append() commits only the selected ones.
+  // A thread's pairs. A particle's pairs are written in one loop into room reserved for them
+  // (no capacity check per pair, no zeroing of the room first), then committed.
   class Buffer {
    public:
     std::uint32_t size() const { return size_; }
