@@ -40,7 +40,6 @@ void PairLists<Pair>::finish() {  // buffers stop growing: pointers are stable f
 template class PairLists<FluidPair>;
 template class PairLists<BoundaryPair>;
 
-
 template <class Kernel>
 void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<const float> mass,
                     const CellGrid &fluid_grid, const BoundaryView &boundary_view, Neighbors &out) {

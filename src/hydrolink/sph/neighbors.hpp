@@ -44,7 +44,6 @@ class PairLists {
    public:
     std::uint32_t size() const { return size_; }
     Pair *data() { return storage_.get(); }
-    const Pair *data() const { return storage_.get(); }
     // Room for n more pairs after the committed ones; valid until the next call. Growth leaves
     // the new room uninitialised: it is written before it is read.
     Pair *reserve_more(std::size_t n) {
