@@ -105,6 +105,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/driver/checkpoint.cpp
   src/hydrolink/driver/divergence_watch.cpp
   src/hydrolink/io/vtk.cpp
+  src/hydrolink/io/vtk_read.cpp
   src/hydrolink/io/bgeo.cpp
   src/hydrolink/io/bodies_vtk.cpp
   src/hydrolink/io/csv_file.cpp

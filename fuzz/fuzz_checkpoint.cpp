@@ -138,7 +138,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   }
   hydrolink::fuzz::report("accepted");
   // Accepted: what a resumed run does next.
-  io::write_fluid_vtk(scratch.path() / "fluid.vtk", world.fluid.particles(), world.fluid.time());
+  io::write_fluid_vtk(scratch.path() / "fluid.vtk", world.fluid.particles(), world.fluid.time(),
+                      world.config.particle_radius());
   try {
     world.step(0.001);
   } catch (const sph::DivergenceError &) {

@@ -2,10 +2,10 @@
 // BGEO.cpp and Houdini's geo format docs, not from write_fluid_bgeo) and compared with the VTK
 // frame of the same state: same particles, same order, same values, and not a byte more.
 #include "validation_support.hpp"
-#include "vtk_reader.hpp"
 
 #include "hydrolink/io/bgeo.hpp"
 #include "hydrolink/io/vtk.hpp"
+#include "hydrolink/io/vtk_read.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -158,9 +158,9 @@ TEST(Bgeo, FrameMatchesTheVtkFrameOfTheSameState) {
   const double time = world->fluid.time();
   std::size_t moved = 0;  // particles the z-order sort took away from their id's index
   for (std::size_t i = 0; i < n; ++i) moved += p.id[i] != static_cast<std::int32_t>(i);
-  io::write_fluid_vtk(dir / "frame.vtk", p, time);
+  io::write_fluid_vtk(dir / "frame.vtk", p, time, 0.01);
   io::write_fluid_bgeo(dir / "frame.bgeo", p, time);
-  const testing::VtkFrame vtk = testing::read_vtk(dir / "frame.vtk");
+  const io::FluidFrame vtk = io::read_fluid_vtk(dir / "frame.vtk");
   const BgeoFile bgeo = read_bgeo(dir / "frame.bgeo");
 
   EXPECT_EQ(bgeo.magic, "BgeoV");
@@ -194,9 +194,8 @@ TEST(Bgeo, FrameMatchesTheVtkFrameOfTheSameState) {
 
   // Both frames in id order: point k of one is point k of the other.
   ASSERT_EQ(bgeo.positions.size(), n);
-  ASSERT_EQ(vtk.points.size(), 3 * n);
-  ASSERT_EQ(vtk.ids.size(), n);
-  const auto &vtk_v = vtk.floats.at("velocity");
+  ASSERT_EQ(vtk.x.size(), n);
+  ASSERT_EQ(vtk.id.size(), n);
   const std::size_t v = offset_of(bgeo.point_attributes, "velocity");
   const std::size_t rho = offset_of(bgeo.point_attributes, "density");
   const std::size_t pr = offset_of(bgeo.point_attributes, "pressure");
@@ -207,14 +206,13 @@ TEST(Bgeo, FrameMatchesTheVtkFrameOfTheSameState) {
   for (std::size_t k = 0; k < n; ++k) {
     const auto &x = bgeo.positions[k];
     const auto &w = bgeo.point_words[k];
-    bool same = x[3] == 1.0f && static_cast<std::int32_t>(w[id]) == vtk.ids[k] &&
-                static_cast<std::int32_t>(w[phase]) == vtk.ints.at("phase")[k] &&
-                vtk.ids[k] == static_cast<std::int32_t>(k) &&
-                as_float(w[rho]) == vtk.floats.at("density")[k] &&
-                as_float(w[pr]) == vtk.floats.at("pressure")[k];
+    bool same = x[3] == 1.0f && static_cast<std::int32_t>(w[id]) == vtk.id[k] &&
+                static_cast<std::int32_t>(w[phase]) == vtk.phase[k] &&
+                vtk.id[k] == static_cast<std::int32_t>(k) && as_float(w[rho]) == vtk.density[k] &&
+                as_float(w[pr]) == vtk.pressure[k];
     float speed2 = 0.0f;
     for (int a = 0; a < 3; ++a) {
-      same = same && x[a] == vtk.points[3 * k + a] && as_float(w[v + a]) == vtk_v[3 * k + a];
+      same = same && x[a] == vtk.x[k][a] && as_float(w[v + a]) == vtk.v[k][a];
       speed2 += as_float(w[v + a]) * as_float(w[v + a]);
     }
     max_speed = std::max(max_speed, std::sqrt(speed2));

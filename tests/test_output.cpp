@@ -4,7 +4,7 @@
 #include "hydrolink/io/csv_file.hpp"
 #include "hydrolink/io/output_error.hpp"
 #include "validation_support.hpp"
-#include "vtk_reader.hpp"
+#include "hydrolink/io/vtk_read.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -25,9 +25,6 @@ namespace hydrolink {
 namespace {
 
 namespace fs = std::filesystem;
-
-using testing::read_vtk;
-using testing::VtkFrame;
 
 TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
   const fs::path out = fs::temp_directory_path() / ("hydrolink_output_" + std::to_string(getpid()));
@@ -81,25 +78,25 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
               frames[1].second);
   }
 
-  const VtkFrame first = read_vtk(out / frames.front().second);
-  ASSERT_EQ(first.points.size(), 3 * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) EXPECT_EQ(first.points[3 * i + a], initial[i][a]);
+  const io::FluidFrame first = io::read_fluid_vtk(out / frames.front().second);
+  ASSERT_EQ(first.x.size(), n);
+  EXPECT_EQ(first.time, 0.0);
+  EXPECT_EQ(first.particle_radius, config.particle_radius());
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(first.x[i], initial[i]);
 
-  const VtkFrame last = read_vtk(out / frames.back().second);
+  const io::FluidFrame last = io::read_fluid_vtk(out / frames.back().second);
   const sph::FluidParticles &p = world->fluid.particles();
-  ASSERT_EQ(last.ids.size(), n);
-  ASSERT_EQ(last.floats.at("velocity").size(), 3 * n);
+  EXPECT_NEAR(last.time, world->fluid.time(), 1e-8);  // 9 digits in the title
+  ASSERT_EQ(last.id.size(), n);
+  ASSERT_EQ(last.v.size(), n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t id = p.id[i];
-    EXPECT_EQ(last.ids[id], id);  // written in id order
-    for (int a = 0; a < 3; ++a) {
-      EXPECT_EQ(last.points[3 * id + a], p.x[i][a]);
-      EXPECT_EQ(last.floats.at("velocity")[3 * id + a], p.v[i][a]);
-    }
-    EXPECT_EQ(last.floats.at("density")[id], p.density[i]);
-    EXPECT_EQ(last.floats.at("pressure")[id], p.pressure[i]);
-    EXPECT_EQ(last.ints.at("phase")[id], p.phase[i]);
+    EXPECT_EQ(last.id[id], id);  // written in id order
+    EXPECT_EQ(last.x[id], p.x[i]);
+    EXPECT_EQ(last.v[id], p.v[i]);
+    EXPECT_EQ(last.density[id], p.density[i]);
+    EXPECT_EQ(last.pressure[id], p.pressure[i]);
+    EXPECT_EQ(last.phase[id], p.phase[i]);
   }
 
   std::ifstream summary_file(out / "summary.json");

@@ -41,6 +41,7 @@ FrameWriter::FrameWriter(const std::filesystem::path &out, const scene::WorldCon
       bodies_series_(out_ / "bodies.vtk.series"),
       vtk_(config.output.vtk),
       bgeo_(config.output.bgeo),
+      particle_radius_(config.particle_radius()),
       links_(config.links),
       joints_config_(config.joints),
       impulse_(config.links.size()) {
@@ -81,7 +82,7 @@ void FrameWriter::write(const Snapshot &snapshot, int frame) {
   io::FrameFiles files;
   if (vtk_) {
     files.vtk = fmt::format("fluid/fluid_{:06d}.vtk", frame);
-    io::write_fluid_vtk(out_ / files.vtk, snapshot.particles, time);
+    io::write_fluid_vtk(out_ / files.vtk, snapshot.particles, time, particle_radius_);
     fluid_series_.add(files.vtk, time);
   }
   if (bgeo_) {

@@ -49,6 +49,7 @@ class FrameWriter {
   io::FrameIndex index_;
   io::FileSeries fluid_series_, bodies_series_;
   bool vtk_, bgeo_;
+  double particle_radius_;
   std::vector<scene::Link> links_;
   std::vector<scene::Joint> joints_config_;
   std::optional<io::BodyTable> bodies_;

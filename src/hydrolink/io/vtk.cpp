@@ -17,15 +17,17 @@ void put_text(std::vector<char> &buf, const std::string &s) {
 
 }  // namespace
 
-void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &p, double time) {
+void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &p, double time,
+                     double particle_radius) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t> by_id = p.id_order();
 
   std::vector<char> buf;
   buf.reserve(n * 48 + 1024);
-  put_text(buf, fmt::format("# vtk DataFile Version 3.0\nhydrolink fluid, time {:.9g} s\nBINARY\n"
+  put_text(buf, fmt::format("# vtk DataFile Version 3.0\n"
+                            "hydrolink fluid, time {:.9g} s, particle radius {} m\nBINARY\n"
                             "DATASET POLYDATA\nPOINTS {} float\n",
-                            time, n));
+                            time, particle_radius, n));
   for (std::uint32_t i : by_id)
     for (int k = 0; k < 3; ++k) put_big_endian(buf, p.x[i][k]);
   put_text(buf, fmt::format("\nVERTICES {} {}\n", n, 2 * n));

@@ -1,7 +1,8 @@
 // Legacy VTK (version 3.0, binary, big-endian) polydata of the fluid particles: points as
 // float, one vertex cell per point so ParaView draws them, and point data velocity (3
 // components), density, pressure, id and phase (the index of its <fluid>). Particles are
-// written in id order.
+// written in id order. The title gives the time and the particle radius, so that a frame can be
+// drawn on its own (io/vtk_read, `hydrolink render`).
 #pragma once
 
 #include "hydrolink/sph/particles.hpp"
@@ -11,6 +12,6 @@
 namespace hydrolink::io {
 
 void write_fluid_vtk(const std::filesystem::path &path, const sph::FluidParticles &particles,
-                     double time);
+                     double time, double particle_radius);
 
 }  // namespace hydrolink::io
