@@ -125,8 +125,23 @@ target_link_libraries(hydrolink_core PUBLIC Eigen3::Eigen sdformat12::sdformat12
 target_link_libraries(hydrolink_core PUBLIC ignition-transport11::ignition-transport11
   ignition-msgs8::ignition-msgs8)
 
-add_executable(hydrolink app/main.cpp app/info.cpp app/parameters.cpp)
-target_link_libraries(hydrolink PRIVATE hydrolink_core CLI11::CLI11)
+# `hydrolink render` (src/hydrolink/render/): pictures and videos of a run's output, drawn on
+# the CPU; cairo for the overlay text and the PNG files, ffmpeg (run as a program) for MP4.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(hydrolink_render STATIC
+  src/hydrolink/render/camera.cpp
+  src/hydrolink/render/canvas.cpp
+  src/hydrolink/render/colors.cpp
+  src/hydrolink/render/picture.cpp
+  src/hydrolink/render/frame.cpp
+  src/hydrolink/render/video.cpp
+  src/hydrolink/render/render_run.cpp
+)
+target_link_libraries(hydrolink_render PUBLIC hydrolink_core PkgConfig::CAIRO)
+
+add_executable(hydrolink app/main.cpp app/info.cpp app/parameters.cpp app/render.cpp)
+target_link_libraries(hydrolink PRIVATE hydrolink_render CLI11::CLI11)
 set_target_properties(hydrolink PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The Python module (python/, docs/python.md): build/python/hydrolink/, for Debian's

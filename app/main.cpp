@@ -1,5 +1,5 @@
 // The hydrolink command line: `run` simulates a world, `info` describes it, `parameters` prints
-// the parameter tables.
+// the parameter tables, `render` draws a run's frames.
 // Exit codes: 0 success, 2 bad input, 3 the simulation diverged, 128 + the signal (130 for
 // SIGINT, 143 for SIGTERM) when a signal stopped the run (summary and checkpoint written).
 #include "hydrolink/driver/build.hpp"
@@ -11,6 +11,7 @@
 #include "hydrolink/sph/time_step.hpp"
 #include "info.hpp"
 #include "parameters.hpp"
+#include "render.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -160,6 +161,9 @@ int main(int argc, char **argv) {
   CLI::App *parameters_cmd = app.add_subcommand(
       "parameters", "Print the parameter tables of every solver and force (Markdown)");
 
+  hydrolink::app::RenderArgs render;
+  CLI::App *render_cmd = hydrolink::app::add_render_command(app, render);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {
@@ -168,6 +172,7 @@ int main(int argc, char **argv) {
   }
   try {
     if (*run_cmd) return run_command(run);
+    if (*render_cmd) return hydrolink::app::render_command(render);
     using namespace hydrolink;
     if (*parameters_cmd) {
       app::print_parameter_tables(std::cout);

@@ -14,6 +14,7 @@ packages=(
   libignition-transport-dev libignition-msgs-dev ignition-transport-cli
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  libcairo2-dev ffmpeg  # `hydrolink render`: overlay text and PNG; MP4 (README "Pictures and videos")
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (docs/python.md)
   libtinyxml2-dev libconsole-bridge-dev
   clang libclang-rt-14-dev libomp-dev  # the fuzz targets (.ci/run, README "Fuzzing")

@@ -109,6 +109,11 @@ _cli_test(cli.max_particles_lowered 2 stderr
 _cli_test(cli.max_particles_raised 0 stdout "fluid particles +2000" --
           ${_cli_bin} info ${_cli_bad}/too_many_particles.sdf --max-particles 2000)
 
+# `hydrolink render`: an MP4 and PNG files of a short run, and its bad requests (exit 2).
+add_test(NAME cli.render
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
+set_tests_properties(cli.render PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # SIGINT / SIGTERM: exit 130 / 143, summary and a checkpoint that --resume accepts.
 add_test(NAME cli.interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)

@@ -1,0 +1,229 @@
+#include "hydrolink/render/render_run.hpp"
+
+#include "hydrolink/input_error.hpp"
+#include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/render/video.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hydrolink::render {
+namespace {
+
+struct FrameEntry {
+  int frame;
+  double time;
+  std::string fluid, bodies;  // relative to the output directory; empty when not written
+};
+
+std::vector<std::string> split(const std::string &line) {
+  std::vector<std::string> cells;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// DIR/frames.csv (io/frames_csv), by its column names.
+std::vector<FrameEntry> read_frame_index(const std::filesystem::path &dir) {
+  const std::filesystem::path file = dir / "frames.csv";
+  std::ifstream in(file);
+  if (!in)
+    throw InputError(
+        fmt::format("{}: not found; is {} a run's output?", file.string(), dir.string()));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  auto column = [&](const std::string &name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    if (at == header.end())
+      throw InputError(fmt::format("{}: no column '{}'", file.string(), name));
+    return std::size_t(at - header.begin());
+  };
+  const std::size_t frame = column("frame"), time = column("time"), fluid = column("file"),
+                    bodies = column("bodies_file");
+  std::vector<FrameEntry> out;
+  for (int row = 2; std::getline(in, line); ++row) {
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size())
+      throw InputError(
+          fmt::format("{}:{}: expected {} columns", file.string(), row, header.size()));
+    try {
+      out.push_back({std::stoi(cells[frame]), std::stod(cells[time]), cells[fluid], cells[bodies]});
+    } catch (const std::exception &) {
+      throw InputError(fmt::format("{}:{}: frame or time is not a number", file.string(), row));
+    }
+  }
+  return out;
+}
+
+Frame read_frame(const std::filesystem::path &dir, const FrameEntry &entry) {
+  Frame f;
+  f.time = entry.time;
+  if (!entry.fluid.empty()) f.fluid = io::read_fluid_vtk(dir / entry.fluid);
+  if (!entry.bodies.empty()) f.surfaces = io::read_bodies_vtk(dir / entry.bodies);
+  return f;
+}
+
+// The q-quantile of `values` (a copy is partly sorted).
+float quantile(std::vector<float> values, double q) {
+  const std::size_t k = std::size_t(q * double(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
+  return values[k];
+}
+
+// What a picture must show of one frame: the fluid without its farthest 0.1 % on each axis
+// (a few escaped particles must not shrink the picture), and the moving links.
+Bounds bounds_of(const Frame &f) {
+  Bounds b;
+  if (!f.fluid.x.empty()) {
+    std::vector<float> axis(f.fluid.x.size());
+    for (int a = 0; a < 3; ++a) {
+      std::transform(f.fluid.x.begin(), f.fluid.x.end(), axis.begin(),
+                     [a](const Vec3f &p) { return p[a]; });
+      b.min[a] = quantile(axis, 0.001);
+      b.max[a] = quantile(axis, 0.999);
+    }
+  }
+  for (std::size_t t = 0; t < f.surfaces.triangles.size(); ++t)
+    if (f.surfaces.body[t] > 0)
+      for (std::int32_t i : f.surfaces.triangles[t]) b.add(f.surfaces.vertices[i].cast<double>());
+  return b;
+}
+
+Bounds static_bounds_of(const Frame &f) {
+  Bounds b;
+  for (const Vec3f &v : f.surfaces.vertices) b.add(v.cast<double>());
+  return b;
+}
+
+struct Survey {
+  Bounds bounds;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  double particle_radius = 0.0;
+};
+
+// One pass over the chosen frames before drawing: the camera and the colour range must be the
+// same for every frame of a video.
+Survey survey(const std::filesystem::path &dir, const std::vector<FrameEntry> &frames, ColorBy by) {
+  Survey s;
+  Bounds fixed;
+  for (const FrameEntry &entry : frames) {
+    const Frame f = read_frame(dir, entry);
+    s.bounds.add(bounds_of(f));
+    fixed.add(static_bounds_of(f));
+    if (f.fluid.x.empty()) continue;
+    s.particle_radius = f.fluid.particle_radius;
+    const std::vector<float> values = values_of(f.fluid, by);
+    if (by == ColorBy::phase) {  // the phases present
+      s.lo = 0.0;
+      s.hi = std::max<double>(s.hi, *std::max_element(values.begin(), values.end()));
+    } else {
+      s.lo = std::min<double>(s.lo, by == ColorBy::speed ? 0.0 : quantile(values, 0.01));
+      s.hi = std::max<double>(s.hi, quantile(values, 0.99));
+    }
+  }
+  if (s.bounds.empty()) s.bounds = fixed;  // no fluid, nothing moving: the static scene
+  if (s.bounds.empty())
+    throw InputError(fmt::format("{}: the frames hold nothing to draw", dir.string()));
+  if (!(s.hi > s.lo)) s.hi = s.lo + 1.0;
+  return s;
+}
+
+std::vector<FrameEntry> chosen(const std::vector<FrameEntry> &all, const RenderOptions &o) {
+  std::vector<FrameEntry> out;
+  for (const FrameEntry &e : all)
+    if (e.frame >= o.first && (o.last < 0 || e.frame <= o.last) &&
+        (e.frame - o.first) % o.every == 0)
+      out.push_back(e);
+  if (out.empty())
+    throw InputError(fmt::format("{}: no frame between {} and {}", o.dir.string(), o.first,
+                                 o.last < 0 ? std::string("the last") : std::to_string(o.last)));
+  return out;
+}
+
+double frame_rate(const std::vector<FrameEntry> &frames, const RenderOptions &o) {
+  if (o.fps) return *o.fps;
+  if (frames.size() < 2 || !(frames[1].time > frames[0].time)) return 25.0;
+  return 1.0 / (frames[1].time - frames[0].time);
+}
+
+}  // namespace
+
+RenderTotals render_run(const RenderOptions &o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!o.mp4 && !o.png_dir) throw InputError("render: choose --out FILE.mp4, --png DIR or both");
+  if (o.mp4 && o.mp4->extension() != ".mp4")
+    throw InputError(fmt::format("--out {}: the video must be a .mp4 file", o.mp4->string()));
+  if (o.mp4 && (o.width % 2 != 0 || o.height % 2 != 0))
+    throw InputError(
+        fmt::format("--width {} --height {}: a video needs even sizes", o.width, o.height));
+  const std::vector<FrameEntry> frames = chosen(read_frame_index(o.dir), o);
+  const Survey s = survey(o.dir, frames, o.color_by);
+
+  Style style;
+  style.width = o.width;
+  style.height = o.height;
+  style.color_by = o.color_by;
+  style.lo = o.range ? o.range->first : s.lo;
+  style.hi = o.range ? o.range->second : s.hi;
+  style.particle_radius = o.particle_radius.value_or(s.particle_radius);
+  if (!(style.particle_radius > 0.0))
+    throw InputError(
+        fmt::format("{}: the fluid frames do not give the particle radius (written by "
+                    "an older hydrolink); give it with --radius",
+                    o.dir.string()));
+  style.camera = o.camera ? *o.camera
+                          : fit_camera(s.bounds, kDefaultViewDirection, o.fov_degrees,
+                                       double(o.width) / o.height);
+  style.camera.fov_degrees = o.fov_degrees;
+
+  if (o.png_dir) io::create_output_directories(*o.png_dir);
+  std::optional<VideoEncoder> video;
+  if (o.mp4) video.emplace(*o.mp4, o.width, o.height, frame_rate(frames, o) / o.every);
+
+  // Drawn in parallel, written in frame order; the first error stops the drawing.
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  const int n = int(frames.size());
+#pragma omp parallel for ordered schedule(static, 1)
+  for (int k = 0; k < n; ++k) {
+    std::optional<Picture> picture;
+    if (!failed) try {
+        picture.emplace(draw_frame(read_frame(o.dir, frames[k]), style));
+      } catch (...) {
+#pragma omp critical(render_error)
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+#pragma omp ordered
+    if (picture && !failed) try {
+        if (o.png_dir)
+          picture->write_png(*o.png_dir / fmt::format("frame_{:06d}.png", frames[k].frame));
+        if (video) video->add(*picture);
+        if (o.progress) std::fprintf(stderr, "\rrender: frame %d of %d", k + 1, n);
+      } catch (...) {
+#pragma omp critical(render_error)
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+  if (error) std::rethrow_exception(error);
+  if (video) video->finish();
+  return {n, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+          style.camera, style.lo, style.hi};
+}
+
+}  // namespace hydrolink::render
