@@ -4,7 +4,7 @@
 #include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/boundary/shape_mesh.hpp"
 #include "hydrolink/io/bodies_vtk.hpp"
-#include "vtk_reader.hpp"
+#include "hydrolink/io/vtk_read.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -212,15 +212,6 @@ TEST(ShapeMesh, RejectsPlanesAndNonPositiveEdges) {
   EXPECT_THROW(boundary::triangulate(scene::Sphere{1.0}, std::nan("")), std::invalid_argument);
 }
 
-// Reads "WORD count [more]" after the binary block before it (which ends in a newline).
-std::size_t expect_section(std::istream &in, const std::string &keyword) {
-  std::string word;
-  std::size_t count = 0;
-  in >> word >> count;
-  EXPECT_EQ(word, keyword);
-  return count;
-}
-
 TEST(BodiesVtk, TwoPartsReadBackInWorldCoordinates) {
   namespace fs = std::filesystem;
   const fs::path file =
@@ -234,53 +225,29 @@ TEST(BodiesVtk, TwoPartsReadBackInWorldCoordinates) {
                                            {&ball, ball_pose, 7}};
   io::write_bodies_vtk(file, parts, 1.25);
 
-  std::ifstream in(file, std::ios::binary);
-  ASSERT_TRUE(in);
-  std::string line, word;
-  for (const char *expected : {"# vtk DataFile Version 3.0", "hydrolink bodies, time 1.25 s",
-                               "BINARY", "DATASET POLYDATA"}) {
-    std::getline(in, line);
-    EXPECT_EQ(line, expected);
-  }
+  const io::SurfaceFrame read = io::read_bodies_vtk(file);
+  EXPECT_EQ(read.time, 1.25);
   const std::size_t nv = box.vertices.size() + ball.vertices.size();
   const std::size_t nt = box.triangles.size() + ball.triangles.size();
-  EXPECT_EQ(expect_section(in, "POINTS"), nv);
-  in >> word;
-  EXPECT_EQ(word, "float");
-  in.get();
-  const auto points = testing::read_big_endian<float>(in, 3 * nv);
-  EXPECT_EQ(expect_section(in, "POLYGONS"), nt);
-  std::size_t size = 0;
-  in >> size;
-  EXPECT_EQ(size, 4 * nt);
-  in.get();
-  const auto polygons = testing::read_big_endian<std::int32_t>(in, size);
-  EXPECT_EQ(expect_section(in, "CELL_DATA"), nt);
-  std::getline(in, line);
-  std::getline(in, line);
-  EXPECT_EQ(line, "SCALARS body int 1");
-  std::getline(in, line);
-  EXPECT_EQ(line, "LOOKUP_TABLE default");
-  const auto bodies = testing::read_big_endian<std::int32_t>(in, nt);
-  EXPECT_EQ(in.get(), '\n');
-  EXPECT_EQ(in.get(), std::char_traits<char>::eof());
+  ASSERT_EQ(read.vertices.size(), nv);
+  ASSERT_EQ(read.triangles.size(), nt);
+  ASSERT_EQ(read.body.size(), nt);
 
   // The ball's fifth vertex, moved by its pose; floats are exact to about 1e-7 relative.
   const std::size_t k = box.vertices.size() + 4;
-  const Vec3 read(points[3 * k], points[3 * k + 1], points[3 * k + 2]);
+  const Vec3 vertex = read.vertices[k].cast<double>();
   const Vec3 expected = ball_pose * ball.vertices[4];
   std::cout << fmt::format(
       "{} points, {} triangles; ball vertex 4 read ({:.7g}, {:.7g}, {:.7g}), "
       "expected ({:.7g}, {:.7g}, {:.7g})\n",
-      nv, nt, read.x(), read.y(), read.z(), expected.x(), expected.y(), expected.z());
-  EXPECT_LT((read - expected).norm(), 1e-6);
-  EXPECT_EQ(points[0], static_cast<float>(box.vertices[0].x()));
+      nv, nt, vertex.x(), vertex.y(), vertex.z(), expected.x(), expected.y(), expected.z());
+  EXPECT_LT((vertex - expected).norm(), 1e-6);
+  EXPECT_EQ(read.vertices[0].x(), static_cast<float>(box.vertices[0].x()));
   // The ball's first triangle, numbered after the box's vertices.
-  const std::size_t first = 4 * box.triangles.size();
-  EXPECT_EQ(polygons[first], 3);
   for (int c = 0; c < 3; ++c)
-    EXPECT_EQ(polygons[first + 1 + c],
+    EXPECT_EQ(read.triangles[box.triangles.size()][c],
               static_cast<std::int32_t>(box.vertices.size() + ball.triangles[0][c]));
+  const std::vector<std::int32_t> &bodies = read.body;
   EXPECT_EQ(std::count(bodies.begin(), bodies.end(), 0), std::ptrdiff_t(box.triangles.size()));
   EXPECT_EQ(std::count(bodies.begin(), bodies.end(), 7), std::ptrdiff_t(ball.triangles.size()));
   EXPECT_EQ(bodies.back(), 7);
