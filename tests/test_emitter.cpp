@@ -1,6 +1,7 @@
 // Emitters and sinks: the mass an emitter puts out, and the mass that crosses a plane downstream,
 // against rho A v t, from a fixed nozzle and from one a joint carries sideways; a sink that
-// takes the jet; ids that stay unique while particles enter and leave.
+// takes the jet; the jet's push on a free nozzle; ids that stay unique while particles enter and
+// leave.
 #include "body_worlds.hpp"
 
 #include "hydrolink/sph/emitter.hpp"
@@ -201,6 +202,34 @@ TEST(Emitter, NozzleCloseOverAPlateRunsAndKeepsItsFlux) {
   EXPECT_LT(densest, 0.01);               // the density solve holds the pile incompressible
   EXPECT_LT(highest, 0.003);              // nothing backs up past the nozzle's tip
   EXPECT_LT(widest, 0.015);               // or leaves the plate
+}
+
+// A free-floating nozzle (0.2 kg, no joint, zero gravity) is pushed back by its jet: its
+// momentum and the fluid's add up to zero, as nothing else acts on either.
+TEST(Emitter, JetPushesItsFreeNozzleBackAndMomentumIsConserved) {
+  const std::string nozzle = R"(    <model name="free">
+      <link name="nozzle">
+        <inertial><mass>0.2</mass><inertia><ixx>1e-4</ixx><iyy>1e-4</iyy><izz>1e-4</izz></inertia></inertial>
+      </link>
+    </model>
+)";
+  auto world = driver::build_world(
+      testing::load_text_world(jet_world("<link>free::nozzle</link>", nozzle), "jet_free"));
+  testing::run_in_memory(*world, 0.2, {});
+  ASSERT_EQ(world->flow.state().removed, 0u);  // all the jet's momentum is still in the fluid
+  Vec3 fluid = Vec3::Zero();
+  const auto &p = world->fluid.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) fluid += double(p.mass[i]) * p.v[i].cast<double>();
+  std::vector<rigid::LinkState> links;
+  world->rigid->read_links(links);
+  const Vec3 body = 0.2 * links[0].linear_velocity;
+  std::printf("  %zu particles: fluid momentum (%.4g, %.4g, %.4g) N s, nozzle (%.4g, %.4g, %.4g) "
+              "N s; nozzle velocity %.4g m/s; |sum| %.2e N s\n",
+              p.size(), fluid.x(), fluid.y(), fluid.z(), body.x(), body.y(), body.z(),
+              links[0].linear_velocity.z(), (fluid + body).norm());
+  EXPECT_GT(fluid.z(), 0.0);
+  EXPECT_LT(body.z(), -0.5 * fluid.z());  // recoil, of the jet's size
+  EXPECT_LT((fluid + body).norm(), 1e-3 * fluid.norm());
 }
 
 // Ids stay unique and below the next one to be given while the sink removes particles.

@@ -46,6 +46,14 @@ sph::EmitterMotion EmittersAndSinks::motion_of(const Emitter &e,
           l.angular_velocity};
 }
 
+void EmittersAndSinks::push_back_on_link(std::size_t emitter, const Vec3 &x, double m,
+                                         const Vec3 &dv) {
+  const int link = emitters_[emitter].link;
+  if (link < 0) return;  // a fixed nozzle: the world takes it
+  reactions_[link].linear -= m * dv;
+  reactions_[link].angular -= x.cross(m * dv);
+}
+
 double EmittersAndSinks::drive(sph::Simulation &fluid, double time,
                                std::span<const sph::EmitterMotion> motions) {
   std::erase_if(state_.driven, [&](const DrivenLayer &l) {
@@ -63,6 +71,9 @@ double EmittersAndSinks::drive(sph::Simulation &fluid, double time,
       if (q < 0 || q >= static_cast<std::int64_t>(m.points.size())) continue;
       m.place(m.points[q], m.offset(l.layer, time), motions[l.emitter], x, v);
       work += double(p.mass[i]) * (v - p.v[i].cast<double>()).dot(v);
+      // The change as stored, in float, so that the reaction matches it exactly.
+      push_back_on_link(l.emitter, x, double(p.mass[i]),
+                        v.cast<float>().cast<double>() - p.v[i].cast<double>());
       p.x[i] = x.cast<float>();
       p.v[i] = v.cast<float>();
       break;
@@ -72,6 +83,7 @@ double EmittersAndSinks::drive(sph::Simulation &fluid, double time,
 
 void EmittersAndSinks::apply(sph::Simulation &fluid, std::span<const rigid::LinkState> links) {
   emitted_energy_ = 0.0;
+  reactions_.assign(links.size(), {});
   if (empty()) return;
   state_.removed += remove_sunk(fluid);
   const double time = fluid.time();
@@ -92,7 +104,11 @@ void EmittersAndSinks::apply(sph::Simulation &fluid, std::span<const rigid::Link
     for (std::uint64_t layer = due - fit; layer < due; ++layer) {
       const auto first_id = fluid.clock().next_id + static_cast<std::int64_t>(added.size());
       state_.driven.push_back({k, layer, first_id});
+      const std::size_t before = added.size();
       m.emit(layer, layer + 1, time, motions[k], added);
+      for (std::size_t i = before; i < added.size(); ++i)
+        push_back_on_link(k, added.x[i].cast<double>(), double(added.mass[i]),
+                          added.v[i].cast<double>());
     }
     state_.dropped_layers += due - out - fit;
     out = due;

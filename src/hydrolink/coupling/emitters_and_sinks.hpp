@@ -3,9 +3,15 @@
 // due by now (sph/emitter.hpp), from where its link is and moving with it. What it carries from
 // one exchange to the next (layers out and driven, particles emitted and removed) goes into
 // checkpoints.
+//
+// An emitter on a link pushes back on it (a jet's thrust): the link receives minus the momentum
+// its emitter gave the fluid, the new particles' m v and the driving of the layers in the
+// nozzle, m (v - v_before), as if the fluid came from a supply at rest in the world. So the
+// momentum of fluid and bodies together stays what gravity and the static walls make it.
 #pragma once
 
 #include "hydrolink/rigid/link_state.hpp"
+#include "hydrolink/sph/boundary_impulse.hpp"
 #include "hydrolink/sph/emitter.hpp"
 #include "hydrolink/sph/simulation.hpp"
 #include "hydrolink/sph/sink.hpp"
@@ -52,6 +58,8 @@ class EmittersAndSinks {
   // Energy the last apply() brought in, J: the kinetic energy of the new particles and the work
   // of driving the layers in the nozzles (the divergence watch counts it as supplied).
   double emitted_energy() const { return emitted_energy_; }
+  // The impulse the last apply() gave each link through its emitters (one entry per link).
+  const std::vector<sph::BoundaryImpulse> &reactions() const { return reactions_; }
 
  private:
   // The particles it removed.
@@ -59,12 +67,15 @@ class EmittersAndSinks {
   // Puts the driven layers back on their paths; returns the work that took, J.
   double drive(sph::Simulation &fluid, double time, std::span<const sph::EmitterMotion> motions);
   sph::EmitterMotion motion_of(const Emitter &e, std::span<const rigid::LinkState> links) const;
+  // Books on the emitter's link the reaction to giving mass m the velocity change dv at x.
+  void push_back_on_link(std::size_t emitter, const Vec3 &x, double m, const Vec3 &dv);
 
   std::vector<Emitter> emitters_;
   std::vector<sph::SinkModel> sinks_;
   std::size_t max_particles_ = 0;
   State state_;
   double emitted_energy_ = 0.0;
+  std::vector<sph::BoundaryImpulse> reactions_;
 };
 
 }  // namespace hydrolink::coupling

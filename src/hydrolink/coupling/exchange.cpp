@@ -45,9 +45,16 @@ const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
   const sph::StepStats &stats = fluid.step(boundary.view(), max_dt);
   const auto fluid_end = Clock::now();
   const std::vector<sph::BoundaryImpulse> &impulses = fluid.boundary_impulses();
+  const std::vector<sph::BoundaryImpulse> &thrust = flow.reactions();
   state.wrenches.resize(state.links.size());
-  for (std::size_t k = 0; k < state.links.size(); ++k)
-    state.wrenches[k] = wrench_of(impulses[k + 1], state.links[k].center_of_mass, stats.dt);
+  for (std::size_t k = 0; k < state.links.size(); ++k) {
+    sph::BoundaryImpulse j = impulses[k + 1];
+    if (k < thrust.size()) {
+      j.linear += thrust[k].linear;
+      j.angular += thrust[k].angular;
+    }
+    state.wrenches[k] = wrench_of(j, state.links[k].center_of_mass, stats.dt);
+  }
   if (side.rigid) advance_rigid(side, stats.dt, state);
   state.boundary_seconds += seconds(start, flow_start) + seconds(flow_end, fluid_start);
   state.flow_seconds += seconds(flow_start, flow_end);
