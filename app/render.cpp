@@ -27,6 +27,9 @@ CLI::App *add_render_command(CLI::App &app, RenderArgs &a) {
                   "Eye and target, world coordinates: EX EY EZ TX TY TZ (default: framing the "
                   "fluid and the moving links from the front left, above)")
       ->expected(6);
+  cmd->add_option("--follow", a.follow,
+                  "MODEL::LINK to keep in the middle: the camera moves with it (at the offset "
+                  "--camera gives, else one fitted to the moving links)");
   cmd->add_option("--fov", a.fov, "Vertical field of view in degrees")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 170.0));
@@ -67,6 +70,7 @@ int render_command(const RenderArgs &a) {
         {a.camera[0], a.camera[1], a.camera[2]}, {a.camera[3], a.camera[4], a.camera[5]}, a.fov};
   if (o.camera && (o.camera->target - o.camera->eye).norm() < 1e-9)
     throw InputError("--camera: the eye and the target are the same point");
+  if (!a.follow.empty()) o.follow = a.follow;
   o.fov_degrees = a.fov;
   o.color_by = render::color_by_from_name(a.color_by);
   if (!a.range.empty()) {
@@ -83,7 +87,8 @@ int render_command(const RenderArgs &a) {
   const render::RenderTotals t = render::render_run(o);
   if (!a.quiet)
     fmt::print(
-        "{} frames in {:.3g} s ({:.3g} s per frame at {}x{}), camera {:.4g} {:.4g} {:.4g} "
+        "{} frames in {:.3g} s ({:.3g} s per frame at {}x{}), camera (last frame) {:.4g} {:.4g} "
+        "{:.4g} "
         "-> {:.4g} {:.4g} {:.4g}\n",
         t.frames, t.seconds, t.seconds / t.frames, a.width, a.height, t.camera.eye.x(),
         t.camera.eye.y(), t.camera.eye.z(), t.camera.target.x(), t.camera.target.y(),

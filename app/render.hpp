@@ -9,7 +9,7 @@
 namespace hydrolink::app {
 
 struct RenderArgs {
-  std::string dir, out, png, color_by = "speed";
+  std::string dir, out, png, follow, color_by = "speed";
   int width = 1280, height = 720, first = 0, last = -1, every = 1, threads = 0;
   std::vector<double> camera, range;
   double fov = 40.0, radius = 0.0, fps = 0.0;

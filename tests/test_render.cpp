@@ -2,6 +2,7 @@
 // where they project, nearer hides farther whatever the drawing order, geometry behind the eye is
 // cut away; the frame reader refuses damaged files; and a rendered run shows water where the
 // water is.
+#include "body_worlds.hpp"
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/io/vtk_read.hpp"
 #include "hydrolink/render/canvas.hpp"
@@ -16,6 +17,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace hydrolink {
 namespace {
@@ -91,15 +95,20 @@ TEST(Render, GroundReachingBehindTheEyeIsCutAtTheNearPlaneAndFillsBelowTheHorizo
   EXPECT_EQ(ground_above, 0);
 }
 
+// Runs `config` to `end_time` with its output in `out`.
+void run_into(const scene::WorldConfig &config, double end_time, const fs::path &out) {
+  auto world = driver::build_world(config);
+  driver::RunOptions options;
+  options.end_time = end_time;
+  options.out = out;
+  driver::run(*world, options);
+}
+
 TEST(Render, DamagedFramesAreRefusedNamingTheFile) {
   const fs::path dir =
       fs::temp_directory_path() / ("hydrolink_render_bad_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  auto world = driver::build_world(testing::test_world("tiny_tank.sdf"));
-  driver::RunOptions options;
-  options.end_time = 0.0;
-  options.out = dir / "run";
-  driver::run(*world, options);
+  run_into(testing::test_world("tiny_tank.sdf"), 0.0, dir / "run");
   const fs::path good = dir / "run" / "fluid" / "fluid_000000.vtk";
   std::ifstream in(good, std::ios::binary);
   const std::string bytes{std::istreambuf_iterator<char>(in), {}};
@@ -124,7 +133,7 @@ TEST(Render, DamagedFramesAreRefusedNamingTheFile) {
     }
     EXPECT_THROW(io::read_bodies_vtk(file), InputError) << what;
   }
-  EXPECT_EQ(io::read_fluid_vtk(good).x.size(), world->fluid.particles().size());
+  EXPECT_EQ(io::read_fluid_vtk(good).x.size(), 2000u);  // tiny_tank's particles
   fs::remove_all(dir);
 }
 
@@ -158,12 +167,8 @@ double blue_share(const fs::path &png_file, const render::Camera &camera,
 TEST(Render, RenderedRunShowsWaterWhereTheWaterIs) {
   const fs::path dir = fs::temp_directory_path() / ("hydrolink_render_" + std::to_string(getpid()));
   fs::remove_all(dir);
-  auto world = driver::build_world(testing::test_world("tiny_tank.sdf"));
-  driver::RunOptions run;
-  run.end_time = 0.02;
-  run.out = dir / "run";
-  driver::run(*world, run);
-  const io::FluidFrame water = io::read_fluid_vtk(run.out / "fluid" / "fluid_000002.vtk");
+  run_into(testing::test_world("tiny_tank.sdf"), 0.02, dir / "run");
+  const io::FluidFrame water = io::read_fluid_vtk(dir / "run" / "fluid" / "fluid_000002.vtk");
   std::vector<Vec3> particles;
   for (const Vec3f &x : water.x) particles.push_back(x.cast<double>());
   std::vector<Vec3> empty_floor;
@@ -171,7 +176,7 @@ TEST(Render, RenderedRunShowsWaterWhereTheWaterIs) {
     for (double y = 0.02; y < 0.19; y += 0.01) empty_floor.emplace_back(x, y, 0.0);
 
   render::RenderOptions o;
-  o.dir = run.out;
+  o.dir = dir / "run";
   o.width = 320;
   o.height = 240;
   o.first = o.last = 2;
@@ -192,6 +197,61 @@ TEST(Render, RenderedRunShowsWaterWhereTheWaterIs) {
     const double floor_share = blue_share(png, totals.camera, empty_floor);
     fmt::print("top view: blue at {:.1f} % of the empty half's floor\n", 100 * floor_share);
     EXPECT_EQ(floor_share, 0.0);
+  }
+  fs::remove_all(dir);
+}
+
+// The last row of DIR/bodies.csv: the link's centre of mass at the last frame.
+Vec3 last_position(const fs::path &bodies_csv) {
+  std::ifstream in(bodies_csv);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  std::istringstream row(last);
+  std::vector<std::string> cells;
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  return {std::stod(cells.at(3)), std::stod(cells.at(4)), std::stod(cells.at(5))};
+}
+
+// --follow: a box dropped into the tank; the camera looks at its centre of mass in the first and
+// the last frame, from the same offset. An unknown link is refused, naming the known ones.
+TEST(Render, FollowedLinkStaysInTheMiddleOfEveryFrame) {
+  const fs::path dir = fs::temp_directory_path() / ("hydrolink_follow_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  run_into(testing::load_text_world(
+               testing::tank_world({}, testing::box_model("box", "0.1 0.1 0.14 0.3 0.2 0",
+                                                          {0.06, 0.06, 0.04}, 500.0)),
+               "follow"),
+           0.12, dir / "run");
+  const Vec3 end = last_position(dir / "run" / "bodies.csv");
+
+  render::RenderOptions o;
+  o.dir = dir / "run";
+  o.png_dir = dir / "png";
+  o.width = 160;
+  o.height = 120;
+  o.follow = "box::link";
+  const render::RenderTotals all = render::render_run(o);
+  o.last = 0;
+  const render::RenderTotals first = render::render_run(o);
+  const Vec3 start(0.1, 0.1, 0.14);
+  fmt::print("{} frames; the box moved {:.1f} mm; camera offset {:.3f} {:.3f} {:.3f}\n", all.frames,
+             1e3 * (end - start).norm(), all.camera.eye.x() - all.camera.target.x(),
+             all.camera.eye.y() - all.camera.target.y(),
+             all.camera.eye.z() - all.camera.target.z());
+  EXPECT_GT((end - start).norm(), 0.005);
+  EXPECT_LT((all.camera.target - end).norm(), 1e-9);
+  EXPECT_LT((first.camera.target - start).norm(), 1e-9);
+  EXPECT_LT(
+      ((all.camera.eye - all.camera.target) - (first.camera.eye - first.camera.target)).norm(),
+      1e-9);
+
+  o.follow = "box::hull";
+  try {
+    render::render_run(o);
+    ADD_FAILURE() << "an unknown link was accepted";
+  } catch (const InputError &e) {
+    fmt::print("{}\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("(links: box::link)"), std::string::npos);
   }
   fs::remove_all(dir);
 }

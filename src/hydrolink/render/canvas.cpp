@@ -14,6 +14,12 @@ constexpr float kAmbient = 0.4f;
 const Eigen::Vector3f kLight = Eigen::Vector3f(-0.35f, 0.6f, -0.72f).normalized();
 const Eigen::Vector3f kHalfway = (kLight + Eigen::Vector3f(0.0f, 0.0f, -1.0f)).normalized();
 
+// c^24, the highlight's falloff, by squaring.
+float shininess(float c) {
+  const float c3 = c * c * c, c6 = c3 * c3, c12 = c6 * c6;
+  return c12 * c12;
+}
+
 // Sutherland-Hodgman against z = kNear: the part of a triangle in front, 0, 3 or 4 corners.
 int clip_near(const std::array<Vec3, 3> &in, std::array<Vec3, 4> &out) {
   int n = 0;
@@ -62,7 +68,7 @@ void Canvas::sphere(const Projection &projection, const Vec3 &centre, double rad
       d = depth;
       const Eigen::Vector3f normal(a, -b, -nz);
       const float diffuse = std::max(0.0f, normal.dot(kLight));
-      const float specular = 0.25f * std::pow(std::max(0.0f, normal.dot(kHalfway)), 24.0f);
+      const float specular = 0.25f * shininess(std::max(0.0f, normal.dot(kHalfway)));
       color_[index(x, y)] = (color * (kAmbient + (1.0f - kAmbient) * diffuse)).array() + specular;
     }
 }

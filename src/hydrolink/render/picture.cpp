@@ -18,10 +18,18 @@ std::uint8_t to_byte(float c) {
 
 using Context = std::unique_ptr<cairo_t, void (*)(cairo_t *)>;
 
+// On a pale backing, so that it reads over the particles too.
 void text(cairo_t *cr, double x, double y, const std::string &s, double align = 0.0) {
   cairo_text_extents_t extents;
   cairo_text_extents(cr, s.c_str(), &extents);
-  cairo_move_to(cr, x - align * extents.x_advance, y);
+  const double left = x - align * extents.x_advance, pad = 0.15 * extents.height;
+  cairo_save(cr);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.65);
+  cairo_rectangle(cr, left + extents.x_bearing - pad, y + extents.y_bearing - pad,
+                  extents.width + 2 * pad, extents.height + 2 * pad);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  cairo_move_to(cr, left, y);
   cairo_show_text(cr, s.c_str());
 }
 
@@ -71,7 +79,7 @@ void Picture::draw(const Overlay &overlay) {
 // A vertical bar at the right edge, the range's ends and middle beside it, the label above.
 void Picture::colour_bar(cairo_t *cr, const Overlay &overlay, double font) const {
   const double w = 0.9 * font, h = 0.4 * height();
-  const double x = width() - 1.5 * font - w, y = 2.2 * font;
+  const double x = width() - 1.5 * font - w, y = 2.6 * font;
   cairo_pattern_t *ramp = cairo_pattern_create_linear(0.0, y + h, 0.0, y);
   for (int k = 0; k <= 16; ++k) {
     const Rgb c = map_color(overlay.color_by, k / 16.0);
@@ -84,7 +92,7 @@ void Picture::colour_bar(cairo_t *cr, const Overlay &overlay, double font) const
   cairo_set_source_rgb(cr, 0.15, 0.15, 0.18);
   cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
-  text(cr, x + w, y - 0.6 * font, label_of(overlay.color_by), 1.0);
+  text(cr, x + w, y - 1.0 * font, label_of(overlay.color_by), 1.0);
   for (int k = 0; k <= 2; ++k) {
     const double value = overlay.lo + 0.5 * k * (overlay.hi - overlay.lo);
     text(cr, x - 0.4 * font, y + h - 0.5 * k * h + 0.35 * font, fmt::format("{:.4g}", value), 1.0);

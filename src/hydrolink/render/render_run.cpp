@@ -83,8 +83,8 @@ float quantile(std::vector<float> values, double q) {
   return values[k];
 }
 
-// What a picture must show of one frame: the fluid without its farthest 0.1 % on each axis
-// (a few escaped particles must not shrink the picture), and the moving links.
+// What a picture must show of one frame: the fluid without its farthest 0.1 % on each side of
+// each axis (a few stray particles must not shrink the picture), and the moving links.
 Bounds bounds_of(const Frame &f) {
   Bounds b;
   if (!f.fluid.x.empty()) {
@@ -134,7 +134,12 @@ Survey survey(const std::filesystem::path &dir, const std::vector<FrameEntry> &f
       s.hi = std::max<double>(s.hi, quantile(values, 0.99));
     }
   }
-  if (s.bounds.empty()) s.bounds = fixed;  // no fluid, nothing moving: the static scene
+  // Within the static models (a tank, a pool): spray that left over a wall and falls away does
+  // not widen the picture. Nothing else moving or no fluid: the static scene.
+  if (!fixed.empty()) {
+    Bounds within{s.bounds.min.cwiseMax(fixed.min), s.bounds.max.cwiseMin(fixed.max)};
+    s.bounds = within.empty() ? (s.bounds.empty() ? fixed : s.bounds) : within;
+  }
   if (s.bounds.empty())
     throw InputError(fmt::format("{}: the frames hold nothing to draw", dir.string()));
   if (!(s.hi > s.lo)) s.hi = s.lo + 1.0;
@@ -151,6 +156,63 @@ std::vector<FrameEntry> chosen(const std::vector<FrameEntry> &all, const RenderO
     throw InputError(fmt::format("{}: no frame between {} and {}", o.dir.string(), o.first,
                                  o.last < 0 ? std::string("the last") : std::to_string(o.last)));
   return out;
+}
+
+// The followed link's centre of mass at each frame's time, from DIR/bodies.csv (one row per
+// link per frame, in frame order).
+std::vector<Vec3> followed_path(const RenderOptions &o, const std::vector<FrameEntry> &frames) {
+  const std::filesystem::path file = o.dir / "bodies.csv";
+  std::ifstream in(file);
+  if (!in)
+    throw InputError(fmt::format("--follow {}: {} not found (the world has no moving link?)",
+                                 *o.follow, file.string()));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::pair<double, Vec3>> rows;
+  std::vector<std::string> names;
+  for (int row = 2; std::getline(in, line); ++row) {
+    const std::vector<std::string> c = split(line);
+    if (c.size() < 6)
+      throw InputError(
+          fmt::format("{}:{}: expected time,model,link,x,y,z,...", file.string(), row));
+    const std::string name = c[1] + "::" + c[2];
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    if (name != *o.follow) continue;
+    try {
+      rows.push_back({std::stod(c[0]), Vec3(std::stod(c[3]), std::stod(c[4]), std::stod(c[5]))});
+    } catch (const std::exception &) {
+      throw InputError(fmt::format("{}:{}: time or position is not a number", file.string(), row));
+    }
+  }
+  if (rows.empty()) {
+    std::string known;
+    for (const std::string &n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("--follow {}: no such link in {} (links: {})", *o.follow,
+                                 file.string(), known.empty() ? "none" : known));
+  }
+  std::vector<Vec3> path;
+  for (const FrameEntry &f : frames) {
+    const auto at = std::min_element(rows.begin(), rows.end(), [&](const auto &a, const auto &b) {
+      return std::abs(a.first - f.time) < std::abs(b.first - f.time);
+    });
+    if (std::abs(at->first - f.time) > 1e-6)
+      throw InputError(fmt::format("{}: no row of {} at t = {} s (frame {})", file.string(),
+                                   *o.follow, f.time, f.frame));
+    path.push_back(at->second);
+  }
+  return path;
+}
+
+// The moving links' box in a frame, grown twofold about its centre: the robot and a little of
+// what is around it.
+Bounds surroundings(const Frame &f) {
+  Bounds b;
+  for (std::size_t t = 0; t < f.surfaces.triangles.size(); ++t)
+    if (f.surfaces.body[t] > 0)
+      for (std::int32_t i : f.surfaces.triangles[t]) b.add(f.surfaces.vertices[i].cast<double>());
+  if (b.empty()) return b;
+  const Vec3 centre = 0.5 * (b.min + b.max), half = b.max - b.min;
+  return {centre - half, centre + half};
 }
 
 double frame_rate(const std::vector<FrameEntry> &frames, const RenderOptions &o) {
@@ -188,6 +250,23 @@ RenderTotals render_run(const RenderOptions &o) {
                           : fit_camera(s.bounds, kDefaultViewDirection, o.fov_degrees,
                                        double(o.width) / o.height);
   style.camera.fov_degrees = o.fov_degrees;
+  std::vector<Vec3> path;
+  Vec3 offset = Vec3::Zero();  // of the eye from the followed link
+  if (o.follow) {
+    path = followed_path(o, frames);
+    if (!o.camera) {
+      const Bounds near = surroundings(read_frame(o.dir, frames.front()));
+      if (!near.empty())
+        style.camera =
+            fit_camera(near, kDefaultViewDirection, o.fov_degrees, double(o.width) / o.height);
+    }
+    offset = style.camera.eye - style.camera.target;
+  }
+  auto style_of = [&](int k) {
+    Style out = style;
+    if (!path.empty()) out.camera = {path[k] + offset, path[k], o.fov_degrees};
+    return out;
+  };
 
   if (o.png_dir) io::create_output_directories(*o.png_dir);
   std::optional<VideoEncoder> video;
@@ -201,7 +280,7 @@ RenderTotals render_run(const RenderOptions &o) {
   for (int k = 0; k < n; ++k) {
     std::optional<Picture> picture;
     if (!failed) try {
-        picture.emplace(draw_frame(read_frame(o.dir, frames[k]), style));
+        picture.emplace(draw_frame(read_frame(o.dir, frames[k]), style_of(k)));
       } catch (...) {
 #pragma omp critical(render_error)
         if (!error) error = std::current_exception();
@@ -223,7 +302,7 @@ RenderTotals render_run(const RenderOptions &o) {
   if (error) std::rethrow_exception(error);
   if (video) video->finish();
   return {n, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-          style.camera, style.lo, style.hi};
+          style_of(n - 1).camera, style.lo, style.hi};
 }
 
 }  // namespace hydrolink::render

@@ -1,14 +1,16 @@
 // `hydrolink render`: draws the frames of a finished (or running) run's output directory,
 // listed in DIR/frames.csv, into PNG files and/or an MP4. Without a camera it frames where the
-// fluid and the moving links go over the chosen frames; without a range the colour map spans the
-// quantity's 1st to 99th percentile over them (speed from 0). Frames are drawn in parallel, one
-// per thread, and written in order; the pictures do not depend on the thread count.
+// fluid and the moving links go over the chosen frames, or follows a link; without a range the
+// colour map spans the quantity's 1st to 99th percentile over them (speed from 0). Frames are drawn
+// in parallel, one per thread, and written in order; the pictures do not depend on the thread
+// count.
 #pragma once
 
 #include "hydrolink/render/frame.hpp"
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <utility>
 
 namespace hydrolink::render {
@@ -19,6 +21,9 @@ struct RenderOptions {
   std::optional<std::filesystem::path> png_dir;  // frame_NNNNNN.png, or none
   int width = 1280, height = 720;
   std::optional<Camera> camera;
+  // "model::link" of bodies.csv: the camera moves with the link's centre of mass, looking at it
+  // from a fixed offset (the camera's eye minus its target, or one fitted to the moving links).
+  std::optional<std::string> follow;
   double fov_degrees = 40.0;
   ColorBy color_by = ColorBy::speed;
   std::optional<std::pair<double, double>> range;
@@ -33,7 +38,7 @@ struct RenderOptions {
 struct RenderTotals {
   int frames = 0;
   double seconds = 0.0;
-  Camera camera;
+  Camera camera;  // of the last frame drawn
   double lo = 0.0, hi = 0.0;
 };
 
