@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `hydrolink render` through the command line: a short run drawn into an MP4 has one video frame
-# per output frame at the asked size (ffprobe), --png writes one PNG per chosen frame, and bad
-# requests exit with 2 and say what is wrong.
+# per output frame at the asked size (ffprobe), --png writes one PNG per chosen frame, the same
+# bytes for 1 and 2 threads, and bad requests exit with 2 and say what is wrong.
 #
 #   render.sh HYDROLINK WORLD
 set -euo pipefail
@@ -31,6 +31,14 @@ pngs=$(find "$work/png" -name 'frame_*.png' | wc -l)
 echo "--every 2: $pngs PNG files"
 ((pngs == (frames + 1) / 2)) || fail "expected $(((frames + 1) / 2)) PNG files"
 [[ -f $work/png/frame_000002.png ]] || fail "no frame_000002.png"
+
+# The same pictures whatever the number of threads drawing them.
+for threads in 1 2; do
+  OMP_NUM_THREADS=$threads "$hydrolink" render "$work/run" --png "$work/threads$threads" \
+    --width 64 --height 48 --quiet
+done
+diff -r "$work/threads1" "$work/threads2" >/dev/null || fail "1 and 2 threads drew different pictures"
+echo "1 and 2 threads: the same $(find "$work/threads1" -name '*.png' | wc -l) PNG files"
 
 # Bad requests: exit 2 and a message naming what is wrong.
 expect_bad() {
