@@ -140,8 +140,23 @@ add_library(hydrolink_render STATIC
 )
 target_link_libraries(hydrolink_render PUBLIC hydrolink_core PkgConfig::CAIRO)
 
-add_executable(hydrolink app/main.cpp app/info.cpp app/parameters.cpp app/render.cpp)
-target_link_libraries(hydrolink PRIVATE hydrolink_render CLI11::CLI11)
+# `hydrolink view` (src/hydrolink/view/): the browser viewer's server (civetweb); its page is
+# web/, with three.js from npm (web/node_modules, installed by scripts/setup.sh).
+# Debian's civetweb CMake package also names /usr/bin/civetweb, which only the separate civetweb
+# program package installs; so the library is found directly.
+find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
+find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
+add_library(hydrolink_view STATIC
+  src/hydrolink/view/http_server.cpp
+  src/hydrolink/view/frame_message.cpp
+  src/hydrolink/view/replay.cpp
+)
+target_include_directories(hydrolink_view PRIVATE ${CIVETWEB_INCLUDE_DIR})
+target_link_libraries(hydrolink_view PUBLIC hydrolink_core PRIVATE ${CIVETWEB_LIBRARY})
+
+add_executable(hydrolink app/main.cpp app/info.cpp app/parameters.cpp app/render.cpp app/view.cpp)
+target_link_libraries(hydrolink PRIVATE hydrolink_render hydrolink_view CLI11::CLI11)
+target_compile_definitions(hydrolink PRIVATE HYDROLINK_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 set_target_properties(hydrolink PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The Python module (python/, docs/python.md): build/python/hydrolink/, for Debian's

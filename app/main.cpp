@@ -1,5 +1,5 @@
 // The hydrolink command line: `run` simulates a world, `info` describes it, `parameters` prints
-// the parameter tables, `render` draws a run's frames.
+// the parameter tables, `render` draws a run's frames, `view` plays them in the browser.
 // Exit codes: 0 success, 2 bad input, 3 the simulation diverged, 128 + the signal (130 for
 // SIGINT, 143 for SIGTERM) when a signal stopped the run (summary and checkpoint written).
 #include "hydrolink/driver/build.hpp"
@@ -12,6 +12,7 @@
 #include "info.hpp"
 #include "parameters.hpp"
 #include "render.hpp"
+#include "view.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -163,6 +164,8 @@ int main(int argc, char **argv) {
 
   hydrolink::app::RenderArgs render;
   CLI::App *render_cmd = hydrolink::app::add_render_command(app, render);
+  hydrolink::app::ViewArgs view;
+  CLI::App *view_cmd = hydrolink::app::add_view_command(app, view);
 
   try {
     app.parse(argc, argv);
@@ -173,6 +176,7 @@ int main(int argc, char **argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*render_cmd) return hydrolink::app::render_command(render);
+    if (*view_cmd) return hydrolink::app::view_command(view);
     using namespace hydrolink;
     if (*parameters_cmd) {
       app::print_parameter_tables(std::cout);

@@ -114,6 +114,11 @@ add_test(NAME cli.render
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
 set_tests_properties(cli.render PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# `hydrolink view`: the replay page in headless Chromium, and paths outside the page (404).
+add_test(NAME cli.view
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
+set_tests_properties(cli.view PROPERTIES LABELS unit TIMEOUT 180 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # SIGINT / SIGTERM: exit 130 / 143, summary and a checkpoint that --resume accepts.
 add_test(NAME cli.interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)

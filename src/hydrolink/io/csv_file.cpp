@@ -4,10 +4,19 @@
 #include "hydrolink/io/output_error.hpp"
 
 #include <cerrno>
+#include <sstream>
 #include <string>
 #include <system_error>
 
 namespace hydrolink::io {
+
+std::vector<std::string> split_csv_row(const std::string &line) {
+  std::vector<std::string> cells;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
 
 CsvFile::CsvFile(const std::filesystem::path &path, std::string_view header)
     : path_(path), out_(path, std::ios::binary | std::ios::trunc) {

@@ -5,9 +5,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace hydrolink::io {
+
+// The cells of one row (no quoting: hydrolink's CSV files hold none); a trailing comma gives an
+// empty last cell.
+std::vector<std::string> split_csv_row(const std::string &line);
 
 class CsvFile {
  public:

@@ -2,6 +2,8 @@
 
 #include "hydrolink/input_error.hpp"
 #include "hydrolink/io/atomic_file.hpp"
+#include "hydrolink/io/csv_file.hpp"
+#include "hydrolink/io/frames_csv.hpp"
 #include "hydrolink/render/video.hpp"
 
 #include <fmt/format.h>
@@ -21,57 +23,10 @@
 namespace hydrolink::render {
 namespace {
 
-struct FrameEntry {
-  int frame;
-  double time;
-  std::string fluid, bodies;  // relative to the output directory; empty when not written
-};
-
-std::vector<std::string> split(const std::string &line) {
-  std::vector<std::string> cells;
-  std::istringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-// DIR/frames.csv (io/frames_csv), by its column names.
-std::vector<FrameEntry> read_frame_index(const std::filesystem::path &dir) {
-  const std::filesystem::path file = dir / "frames.csv";
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(
-        fmt::format("{}: not found; is {} a run's output?", file.string(), dir.string()));
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split(line);
-  auto column = [&](const std::string &name) {
-    const auto at = std::find(header.begin(), header.end(), name);
-    if (at == header.end())
-      throw InputError(fmt::format("{}: no column '{}'", file.string(), name));
-    return std::size_t(at - header.begin());
-  };
-  const std::size_t frame = column("frame"), time = column("time"), fluid = column("file"),
-                    bodies = column("bodies_file");
-  std::vector<FrameEntry> out;
-  for (int row = 2; std::getline(in, line); ++row) {
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != header.size())
-      throw InputError(
-          fmt::format("{}:{}: expected {} columns", file.string(), row, header.size()));
-    try {
-      out.push_back({std::stoi(cells[frame]), std::stod(cells[time]), cells[fluid], cells[bodies]});
-    } catch (const std::exception &) {
-      throw InputError(fmt::format("{}:{}: frame or time is not a number", file.string(), row));
-    }
-  }
-  return out;
-}
-
-Frame read_frame(const std::filesystem::path &dir, const FrameEntry &entry) {
+Frame read_frame(const std::filesystem::path &dir, const io::FrameRow &entry) {
   Frame f;
   f.time = entry.time;
-  if (!entry.fluid.empty()) f.fluid = io::read_fluid_vtk(dir / entry.fluid);
+  if (!entry.vtk.empty()) f.fluid = io::read_fluid_vtk(dir / entry.vtk);
   if (!entry.bodies.empty()) f.surfaces = io::read_bodies_vtk(dir / entry.bodies);
   return f;
 }
@@ -116,10 +71,11 @@ struct Survey {
 
 // One pass over the chosen frames before drawing: the camera and the colour range must be the
 // same for every frame of a video.
-Survey survey(const std::filesystem::path &dir, const std::vector<FrameEntry> &frames, ColorBy by) {
+Survey survey(const std::filesystem::path &dir, const std::vector<io::FrameRow> &frames,
+              ColorBy by) {
   Survey s;
   Bounds fixed;
-  for (const FrameEntry &entry : frames) {
+  for (const io::FrameRow &entry : frames) {
     const Frame f = read_frame(dir, entry);
     s.bounds.add(bounds_of(f));
     fixed.add(static_bounds_of(f));
@@ -146,9 +102,9 @@ Survey survey(const std::filesystem::path &dir, const std::vector<FrameEntry> &f
   return s;
 }
 
-std::vector<FrameEntry> chosen(const std::vector<FrameEntry> &all, const RenderOptions &o) {
-  std::vector<FrameEntry> out;
-  for (const FrameEntry &e : all)
+std::vector<io::FrameRow> chosen(const std::vector<io::FrameRow> &all, const RenderOptions &o) {
+  std::vector<io::FrameRow> out;
+  for (const io::FrameRow &e : all)
     if (e.frame >= o.first && (o.last < 0 || e.frame <= o.last) &&
         (e.frame - o.first) % o.every == 0)
       out.push_back(e);
@@ -160,7 +116,7 @@ std::vector<FrameEntry> chosen(const std::vector<FrameEntry> &all, const RenderO
 
 // The followed link's centre of mass at each frame's time, from DIR/bodies.csv (one row per
 // link per frame, in frame order).
-std::vector<Vec3> followed_path(const RenderOptions &o, const std::vector<FrameEntry> &frames) {
+std::vector<Vec3> followed_path(const RenderOptions &o, const std::vector<io::FrameRow> &frames) {
   const std::filesystem::path file = o.dir / "bodies.csv";
   std::ifstream in(file);
   if (!in)
@@ -171,7 +127,7 @@ std::vector<Vec3> followed_path(const RenderOptions &o, const std::vector<FrameE
   std::vector<std::pair<double, Vec3>> rows;
   std::vector<std::string> names;
   for (int row = 2; std::getline(in, line); ++row) {
-    const std::vector<std::string> c = split(line);
+    const std::vector<std::string> c = io::split_csv_row(line);
     if (c.size() < 6)
       throw InputError(
           fmt::format("{}:{}: expected time,model,link,x,y,z,...", file.string(), row));
@@ -191,7 +147,7 @@ std::vector<Vec3> followed_path(const RenderOptions &o, const std::vector<FrameE
                                  file.string(), known.empty() ? "none" : known));
   }
   std::vector<Vec3> path;
-  for (const FrameEntry &f : frames) {
+  for (const io::FrameRow &f : frames) {
     const auto at = std::min_element(rows.begin(), rows.end(), [&](const auto &a, const auto &b) {
       return std::abs(a.first - f.time) < std::abs(b.first - f.time);
     });
@@ -215,7 +171,7 @@ Bounds surroundings(const Frame &f) {
   return {centre - half, centre + half};
 }
 
-double frame_rate(const std::vector<FrameEntry> &frames, const RenderOptions &o) {
+double frame_rate(const std::vector<io::FrameRow> &frames, const RenderOptions &o) {
   if (o.fps) return *o.fps;
   if (frames.size() < 2 || !(frames[1].time > frames[0].time)) return 25.0;
   return 1.0 / (frames[1].time - frames[0].time);
@@ -231,7 +187,7 @@ RenderTotals render_run(const RenderOptions &o) {
   if (o.mp4 && (o.width % 2 != 0 || o.height % 2 != 0))
     throw InputError(
         fmt::format("--width {} --height {}: a video needs even sizes", o.width, o.height));
-  const std::vector<FrameEntry> frames = chosen(read_frame_index(o.dir), o);
+  const std::vector<io::FrameRow> frames = chosen(io::read_frame_index(o.dir), o);
   const Survey s = survey(o.dir, frames, o.color_by);
 
   Style style;

@@ -1,0 +1,41 @@
+#include "hydrolink/view/frame_message.hpp"
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+namespace hydrolink::view {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "the message is little-endian");
+
+template <class T>
+void put(std::string &out, const T &value) {
+  out.append(reinterpret_cast<const char *>(&value), sizeof(T));
+}
+
+}  // namespace
+
+std::string encode_frame(double time, const io::FluidFrame &fluid, const io::SurfaceFrame &bodies) {
+  const auto n = std::uint32_t(fluid.x.size());
+  const auto nv = std::uint32_t(bodies.vertices.size()),
+             nt = std::uint32_t(bodies.triangles.size());
+  std::string out;
+  out.reserve(32 + 20 * std::size_t(n) + 12 * std::size_t(nv) + 16 * std::size_t(nt));
+  out.append("HLF1", 4);
+  put(out, n);
+  put(out, time);
+  put(out, float(fluid.particle_radius));
+  put(out, nv);
+  put(out, nt);
+  put(out, std::uint32_t{0});
+  for (const Vec3f &x : fluid.x) put(out, x);
+  for (const Vec3f &v : fluid.v) put(out, v.norm());
+  for (const std::int32_t phase : fluid.phase) put(out, std::uint32_t(phase));
+  for (const Vec3f &x : bodies.vertices) put(out, x);
+  for (const auto &t : bodies.triangles) put(out, t);
+  for (const std::int32_t body : bodies.body) put(out, body);
+  return out;
+}
+
+}  // namespace hydrolink::view

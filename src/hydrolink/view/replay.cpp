@@ -1,0 +1,39 @@
+#include "hydrolink/view/replay.hpp"
+
+#include "hydrolink/io/frames_csv.hpp"
+#include "hydrolink/view/frame_message.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+
+namespace hydrolink::view {
+
+std::map<std::string, Handler> replay_routes(const std::filesystem::path &dir) {
+  io::read_frame_index(dir);  // refuse a directory that is not a run's output now
+  std::map<std::string, Handler> routes;
+  routes["/api/frames"] = [dir](const std::string &) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (const io::FrameRow &row : io::read_frame_index(dir))
+      frames.push_back({{"frame", row.frame}, {"time", row.time}, {"particles", row.particles}});
+    return Response{200, "application/json", nlohmann::json{{"frames", frames}}.dump()};
+  };
+  routes["/api/frame/"] = [dir](const std::string &rest) {
+    int frame = -1;
+    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), frame);
+    if (error != std::errc() || end != rest.data() + rest.size())
+      return Response{404, "text/plain", "no such frame\n"};
+    for (const io::FrameRow &row : io::read_frame_index(dir))
+      if (row.frame == frame) {
+        const io::FluidFrame fluid =
+            row.vtk.empty() ? io::FluidFrame{} : io::read_fluid_vtk(dir / row.vtk);
+        const io::SurfaceFrame bodies =
+            row.bodies.empty() ? io::SurfaceFrame{} : io::read_bodies_vtk(dir / row.bodies);
+        return Response{200, "application/octet-stream", encode_frame(row.time, fluid, bodies)};
+      }
+    return Response{404, "text/plain", "no such frame\n"};
+  };
+  return routes;
+}
+
+}  // namespace hydrolink::view
