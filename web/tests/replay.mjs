@@ -52,6 +52,7 @@ try {
   for (let i = 0; i < n; ++i) all.push([x[3 * i], x[3 * i + 1], x[3 * i + 2]]);
   const samples = all.filter((_, i) => i % Math.max(1, Math.floor(n / 300)) === 0);
   await page.waitForFunction((f) => document.getElementById('status').dataset.drawn === String(f), rows[k].frame);
+  if (process.env.HYDROLINK_SCREENSHOT) await page.screenshot({ path: process.env.HYDROLINK_SCREENSHOT });
   const shares = await page.evaluate(([inside, every]) => {
     const gl = document.querySelector('canvas');
     const copy = document.createElement('canvas');
@@ -89,8 +90,6 @@ try {
   console.log(`blue at ${shares[0][0]} of ${shares[0][1]} particle pixels, ${shares[1][0]} of ${shares[1][1]} pixels away from the water`);
   if (shares[0][1] < 0.5 * samples.length || shares[0][0] < 0.9 * shares[0][1]) fail('the water is not drawn where the particles are');
   if (shares[1][1] < 100 || shares[1][0] > 0.01 * shares[1][1]) fail('water drawn away from the water');
-
-  if (process.env.HYDROLINK_SCREENSHOT) await page.screenshot({ path: process.env.HYDROLINK_SCREENSHOT });
 
   await page.click('#forward');
   await waitFrame(rows[k + 1].frame);
