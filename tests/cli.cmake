@@ -109,25 +109,22 @@ _cli_test(cli.max_particles_lowered 2 stderr
 _cli_test(cli.max_particles_raised 0 stdout "fluid particles +2000" --
           ${_cli_bin} info ${_cli_bad}/too_many_particles.sdf --max-particles 2000)
 
+# _cli_script(NAME SCRIPT TIMEOUT): bash tests/SCRIPT HYDROLINK tests/worlds/tiny_tank.sdf.
+function(_cli_script name script timeout)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${_cli_bin}
+           ${_cli_worlds}/tiny_tank.sdf)
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT ${timeout}
+                       ENVIRONMENT OMP_NUM_THREADS=1)
+endfunction()
+
 # `hydrolink render`: an MP4 and PNG files of a short run, and its bad requests (exit 2).
-add_test(NAME cli.render
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
-set_tests_properties(cli.render PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
-
+_cli_script(cli.render render.sh 120)
 # `hydrolink view`: the replay page in headless Chromium, and paths outside the page (404).
-add_test(NAME cli.view
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
-set_tests_properties(cli.view PROPERTIES LABELS unit TIMEOUT 180 ENVIRONMENT OMP_NUM_THREADS=1)
-
+_cli_script(cli.view view.sh 180)
 # SIGINT / SIGTERM: exit 130 / 143, summary and a checkpoint that --resume accepts.
-add_test(NAME cli.interrupt
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
-set_tests_properties(cli.interrupt PROPERTIES LABELS unit TIMEOUT 180 ENVIRONMENT OMP_NUM_THREADS=1)
-
+_cli_script(cli.interrupt interrupt.sh 180)
 # The command line's OpenMP wait setting, as summary.json reports it.
-add_test(NAME cli.openmp_wait
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openmp_wait.sh ${_cli_bin} ${_cli_worlds}/tiny_tank.sdf)
-set_tests_properties(cli.openmp_wait PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+_cli_script(cli.openmp_wait openmp_wait.sh 120)
 
 # A diverging run exits with 3 and says when, where and which check caught it: one world per
 # check (tests/worlds/diverge*.sdf say how each blows up).
