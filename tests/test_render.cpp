@@ -201,6 +201,39 @@ TEST(Render, RenderedRunShowsWaterWhereTheWaterIs) {
   fs::remove_all(dir);
 }
 
+// A block of water on a ground plane (drawn as a square far wider than the water, and flat): the
+// default camera looks at the water's centre, the plane cutting the picture only below.
+TEST(Render, GroundPlaneDoesNotFlattenTheFraming) {
+  const fs::path dir = fs::temp_directory_path() / ("hydrolink_plane_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string world = R"(<?xml version="1.0"?>
+<sdf version="1.9">
+  <world name="puddle">
+    <model name="ground"><static>true</static><link name="link">
+      <collision name="plane"><geometry><plane><normal>0 0 1</normal></plane></geometry></collision>
+    </link></model>
+    <plugin filename="hydrolink" name="hydrolink::Fluid">
+      <particle_radius>0.01</particle_radius>
+      <fluid name="water"><block><min>0 0 0</min><max>0.2 0.2 0.3</max></block></fluid>
+    </plugin>
+  </world>
+</sdf>
+)";
+  run_into(testing::load_text_world(world, "puddle"), 0.0, dir / "run");
+  render::RenderOptions o;
+  o.dir = dir / "run";
+  o.png_dir = dir / "png";
+  o.width = 160;
+  o.height = 120;
+  const render::RenderTotals t = render::render_run(o);
+  fmt::print("camera target ({:.3f}, {:.3f}, {:.3f})\n", t.camera.target.x(), t.camera.target.y(),
+             t.camera.target.z());
+  EXPECT_NEAR(t.camera.target.x(), 0.1, 0.01);
+  EXPECT_NEAR(t.camera.target.y(), 0.1, 0.01);
+  EXPECT_NEAR(t.camera.target.z(), 0.15, 0.01);
+  fs::remove_all(dir);
+}
+
 // The last row of DIR/bodies.csv: the link's centre of mass at the last frame.
 Vec3 last_position(const fs::path &bodies_csv) {
   std::ifstream in(bodies_csv);

@@ -74,10 +74,12 @@ struct Survey {
 Survey survey(const std::filesystem::path &dir, const std::vector<io::FrameRow> &frames,
               ColorBy by) {
   Survey s;
-  Bounds fixed;
+  Bounds fixed, first;  // the static models; the first frame that holds something
   for (const io::FrameRow &entry : frames) {
     const Frame f = read_frame(dir, entry);
-    s.bounds.add(bounds_of(f));
+    const Bounds b = bounds_of(f);
+    if (first.empty()) first = b;
+    s.bounds.add(b);
     fixed.add(static_bounds_of(f));
     if (f.fluid.x.empty()) continue;
     s.particle_radius = f.fluid.particle_radius;
@@ -90,12 +92,15 @@ Survey survey(const std::filesystem::path &dir, const std::vector<io::FrameRow> 
       s.hi = std::max<double>(s.hi, quantile(values, 0.99));
     }
   }
-  // Within the static models (a tank, a pool): spray that left over a wall and falls away does
-  // not widen the picture. Nothing else moving or no fluid: the static scene.
-  if (!fixed.empty()) {
-    Bounds within{s.bounds.min.cwiseMax(fixed.min), s.bounds.max.cwiseMin(fixed.max)};
-    s.bounds = within.empty() ? (s.bounds.empty() ? fixed : s.bounds) : within;
-  }
+  // Cut at the static models' box on each side where it held the fluid at the start (a tank's
+  // walls, a pool, the ground below): spray that leaves over a wall and falls away does not
+  // widen the picture. A ground plane cuts only below. Nothing moving: the static scene.
+  if (s.bounds.empty()) s.bounds = fixed;
+  if (!fixed.empty() && !first.empty())
+    for (int a = 0; a < 3; ++a) {
+      if (fixed.min[a] <= first.min[a]) s.bounds.min[a] = std::max(s.bounds.min[a], fixed.min[a]);
+      if (fixed.max[a] >= first.max[a]) s.bounds.max[a] = std::min(s.bounds.max[a], fixed.max[a]);
+    }
   if (s.bounds.empty())
     throw InputError(fmt::format("{}: the frames hold nothing to draw", dir.string()));
   if (!(s.hi > s.lo)) s.hi = s.lo + 1.0;
