@@ -1,9 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What the `unit` label runs: .ci/run builds only this in its sanitizer build, where the
+# validation tests would be built and never run.
+add_custom_target(unit_tests)
+add_dependencies(unit_tests hydrolink)
+
 # One gtest executable per test file; `label` is unit or validation.
 function(hydrolink_test name label)
   add_executable(${name} ${name}.cpp)
+  if(label STREQUAL "unit")
+    add_dependencies(unit_tests ${name})
+  endif()
   target_link_libraries(${name} PRIVATE hydrolink_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HYDROLINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ctest runs tests side by side (-j2): one thread each keeps OpenMP from spinning on a core
