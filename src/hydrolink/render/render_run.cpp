@@ -38,6 +38,15 @@ float quantile(std::vector<float> values, double q) {
   return values[k];
 }
 
+// The moving links' surfaces in a frame.
+Bounds moving_bounds_of(const Frame &f) {
+  Bounds b;
+  for (std::size_t t = 0; t < f.surfaces.triangles.size(); ++t)
+    if (f.surfaces.body[t] > 0)
+      for (std::int32_t i : f.surfaces.triangles[t]) b.add(f.surfaces.vertices[i].cast<double>());
+  return b;
+}
+
 // What a picture must show of one frame: the fluid without its farthest 0.1 % on each side of
 // each axis (a few stray particles must not shrink the picture), and the moving links.
 Bounds bounds_of(const Frame &f) {
@@ -51,9 +60,7 @@ Bounds bounds_of(const Frame &f) {
       b.max[a] = quantile(axis, 0.999);
     }
   }
-  for (std::size_t t = 0; t < f.surfaces.triangles.size(); ++t)
-    if (f.surfaces.body[t] > 0)
-      for (std::int32_t i : f.surfaces.triangles[t]) b.add(f.surfaces.vertices[i].cast<double>());
+  b.add(moving_bounds_of(f));
   return b;
 }
 
@@ -167,10 +174,7 @@ std::vector<Vec3> followed_path(const RenderOptions &o, const std::vector<io::Fr
 // The moving links' box in a frame, grown twofold about its centre: the robot and a little of
 // what is around it.
 Bounds surroundings(const Frame &f) {
-  Bounds b;
-  for (std::size_t t = 0; t < f.surfaces.triangles.size(); ++t)
-    if (f.surfaces.body[t] > 0)
-      for (std::int32_t i : f.surfaces.triangles[t]) b.add(f.surfaces.vertices[i].cast<double>());
+  const Bounds b = moving_bounds_of(f);
   if (b.empty()) return b;
   const Vec3 centre = 0.5 * (b.min + b.max), half = b.max - b.min;
   return {centre - half, centre + half};
