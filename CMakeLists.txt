@@ -108,6 +108,8 @@ add_library(hydrolink_core STATIC
   src/hydrolink/io/vtk_read.cpp
   src/hydrolink/io/bgeo.cpp
   src/hydrolink/io/bodies_vtk.cpp
+  src/hydrolink/io/body_surfaces.cpp
+  src/hydrolink/io/frames.cpp
   src/hydrolink/io/csv_file.cpp
   src/hydrolink/io/frames_csv.cpp
   src/hydrolink/io/bodies_csv.cpp

@@ -4,6 +4,7 @@
 #include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/boundary/shape_mesh.hpp"
 #include "hydrolink/io/bodies_vtk.hpp"
+#include "hydrolink/io/body_surfaces.hpp"
 #include "hydrolink/io/vtk_read.hpp"
 
 #include <fmt/format.h>
@@ -223,7 +224,7 @@ TEST(BodiesVtk, TwoPartsReadBackInWorldCoordinates) {
       .rotate(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
   const std::vector<io::SurfacePart> parts{{&box, scene::Pose::Identity(), 0},
                                            {&ball, ball_pose, 7}};
-  io::write_bodies_vtk(file, parts, 1.25);
+  io::write_bodies_vtk(file, io::place_surfaces(parts, 1.25));
 
   const io::SurfaceFrame read = io::read_bodies_vtk(file);
   EXPECT_EQ(read.time, 1.25);

@@ -1,6 +1,5 @@
 #include "hydrolink/io/frame_writer.hpp"
 
-#include "hydrolink/boundary/shape_mesh.hpp"
 #include "hydrolink/io/atomic_file.hpp"
 #include "hydrolink/io/bgeo.hpp"
 #include "hydrolink/io/vtk.hpp"
@@ -18,20 +17,6 @@ std::filesystem::path prepared(const std::filesystem::path &out) {
   return out;
 }
 
-// Triangles a few per particle diameter: enough to see the shapes, small next to the fluid.
-scene::TriangleMesh surface_of(const scene::Shape &shape, const scene::WorldConfig &config) {
-  const double edge = 4.0 * config.particle_radius();
-  if (const auto *plane = std::get_if<scene::Plane>(&shape)) {
-    // Planes are infinite: drawn as a square reaching well past the fluid.
-    double reach = 0.0;
-    for (const scene::FluidPhase &f : config.fluids)
-      for (const scene::Block &b : f.blocks)
-        reach = std::max({reach, b.min.cwiseAbs().maxCoeff(), b.max.cwiseAbs().maxCoeff()});
-    return boundary::triangulate_plane(*plane, 2.0 * reach);
-  }
-  return boundary::triangulate(shape, edge);
-}
-
 }  // namespace
 
 FrameWriter::FrameWriter(const std::filesystem::path &out, const scene::WorldConfig &config)
@@ -44,27 +29,18 @@ FrameWriter::FrameWriter(const std::filesystem::path &out, const scene::WorldCon
       particle_radius_(config.particle_radius()),
       links_(config.links),
       joints_config_(config.joints),
-      impulse_(config.links.size()) {
+      impulse_(config.links.size()),
+      surfaces_(config) {
   if (!links_.empty()) bodies_.emplace(out_ / "bodies.csv");
   if (!links_.empty() && std::any_of(joints_config_.begin(), joints_config_.end(),
                                      [](const scene::Joint &j) { return j.dofs == 1; }))
     joints_.emplace(out_ / "joints.csv");
-  for (const scene::Collision &c : config.static_collisions)
-    surfaces_.push_back({surface_of(c.shape, config), c.pose, -1});
-  for (std::size_t k = 0; k < config.links.size(); ++k)
-    for (const scene::Collision &c : config.links[k].collisions)
-      surfaces_.push_back({surface_of(c.shape, config), c.pose, static_cast<int>(k)});
 }
 
 std::string FrameWriter::write_surfaces(int frame, const Snapshot &snapshot) {
   if (surfaces_.empty()) return "";
-  std::vector<io::SurfacePart> parts;
-  for (const Surface &s : surfaces_) {
-    const scene::Pose pose = s.link < 0 ? s.pose : snapshot.links[s.link].pose * s.pose;
-    parts.push_back({&s.mesh, pose, s.link + 1});
-  }
   const std::string file = fmt::format("bodies/bodies_{:06d}.vtk", frame);
-  io::write_bodies_vtk(out_ / file, parts, snapshot.time);
+  io::write_bodies_vtk(out_ / file, surfaces_.place(snapshot.links, snapshot.time));
   bodies_series_.add(file, snapshot.time);
   return file;
 }

@@ -7,6 +7,7 @@
 
 #include "hydrolink/io/bodies_csv.hpp"
 #include "hydrolink/io/bodies_vtk.hpp"
+#include "hydrolink/io/body_surfaces.hpp"
 #include "hydrolink/io/file_series.hpp"
 #include "hydrolink/io/frames_csv.hpp"
 #include "hydrolink/io/joints_csv.hpp"
@@ -38,11 +39,6 @@ class FrameWriter {
   }
 
  private:
-  struct Surface {
-    scene::TriangleMesh mesh;
-    scene::Pose pose;  // in the world (static) or in its link's frame
-    int link;          // -1: static
-  };
   std::string write_surfaces(int frame, const Snapshot &snapshot);
 
   std::filesystem::path out_;
@@ -56,7 +52,7 @@ class FrameWriter {
   std::optional<io::JointTable> joints_;
   std::vector<rigid::Wrench> impulse_;  // sum of wrench * dt since the last frame
   double interval_ = 0.0;
-  std::vector<Surface> surfaces_;
+  BodySurfaces surfaces_;
 };
 
 }  // namespace hydrolink::io
