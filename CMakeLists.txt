@@ -150,6 +150,8 @@ find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
 find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
 add_library(hydrolink_view STATIC
   src/hydrolink/view/http_server.cpp
+  src/hydrolink/view/broadcast.cpp
+  src/hydrolink/view/live_view.cpp
   src/hydrolink/view/frame_message.cpp
   src/hydrolink/view/replay.cpp
 )

@@ -75,6 +75,8 @@ struct RunArgs {
   std::optional<double> publish;
   double checkpoint_every = 0.0;
   std::string resume;
+  std::optional<int> view;  // port
+  std::string view_host = "127.0.0.1";
 };
 
 int run_command(const RunArgs &args) {
@@ -94,6 +96,11 @@ int run_command(const RunArgs &args) {
   options.checkpoint_every = args.checkpoint_every;
   options.resume = args.resume;
   options.interrupt = &g_interrupt;
+  std::unique_ptr<driver::LiveSink> live;
+  if (args.view) {
+    live = app::start_live_view(config, args.view_host, *args.view);
+    options.live = live.get();
+  }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   const driver::RunTotals t = driver::run(*world, options);
@@ -151,6 +158,19 @@ int main(int argc, char **argv) {
   run_cmd->add_option("--resume", run.resume,
                       "Continue from a checkpoint of WORLD (frames continue its numbering)");
   add_max_particles(run_cmd, run.max_particles);
+  run_cmd
+      ->add_option("--view", run.view,
+                   fmt::format("Serve a live viewer of the run at http://127.0.0.1:PORT/ "
+                               "(PORT default {}; 0: any free one)",
+                               hydrolink::app::kDefaultViewPort))
+      ->expected(0, 1)
+      ->default_str(std::to_string(hydrolink::app::kDefaultViewPort))
+      ->check(CLI::Range(0, 65535));
+  run_cmd
+      ->add_option("--view-host", run.view_host,
+                   "Address the live viewer listens on; anything but 127.0.0.1 lets other "
+                   "machines watch")
+      ->capture_default_str();
 
   std::string info_world;
   CLI::App *info_cmd =

@@ -1,6 +1,8 @@
 #include "view.hpp"
 
+#include "hydrolink/input_error.hpp"
 #include "hydrolink/view/http_server.hpp"
+#include "hydrolink/view/live_view.hpp"
 #include "hydrolink/view/replay.hpp"
 
 #include <fmt/format.h>
@@ -42,6 +44,20 @@ int view_command(const ViewArgs &a) {
   std::fflush(stdout);
   while (!g_stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   return 0;
+}
+
+std::unique_ptr<driver::LiveSink> start_live_view(const scene::WorldConfig &config,
+                                                  const std::string &host, int port) {
+  std::unique_ptr<view::LiveView> live;
+  try {
+    live = std::make_unique<view::LiveView>(config, host, port, HYDROLINK_WEB_DIR);
+  } catch (const std::runtime_error &e) {
+    throw InputError(fmt::format("--view {}: {}", port, e.what()));
+  }
+  // Printed even under --quiet: it is how the user finds the page.
+  fmt::print("hydrolink run: watch at http://{}:{}/\n", host, live->port());
+  std::fflush(stdout);
+  return live;
 }
 
 }  // namespace hydrolink::app

@@ -127,12 +127,19 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     return snapshot;
   };
   const auto run_start = Clock::now();
-  double next_publication = 0.0;  // wall-clock seconds since run_start
+  auto real_time_factor = [&] {
+    return totals.wall_time > 0.0 ? world.fluid.time() / totals.wall_time : 0.0;
+  };
+  double next_publication = 0.0, next_offer = 0.0;  // wall-clock seconds since run_start
   auto publish = [&] {
     if (!publisher || seconds_since(run_start) < next_publication) return;
     next_publication = seconds_since(run_start) + 1.0 / options.publish_rate;
-    publisher->publish(snapshot_now(),
-                       totals.wall_time > 0.0 ? world.fluid.time() / totals.wall_time : 0.0);
+    publisher->publish(snapshot_now(), real_time_factor());
+  };
+  auto offer_live = [&] {
+    if (!options.live || !options.live->watched() || seconds_since(run_start) < next_offer) return;
+    next_offer = seconds_since(run_start) + 1.0 / options.live->rate();
+    options.live->offer(snapshot_now(), real_time_factor());
   };
   auto write_frame = [&] {
     if (!frames) return;
@@ -175,6 +182,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   DivergenceWatch watch(world);
   try {
     while (world.fluid.time() < options.end_time - eps) {
+      if (options.live) options.live->wait_while_paused(options.interrupt);
       if (options.interrupt && options.interrupt->load()) {
         totals.interrupted = true;
         break;
@@ -206,6 +214,7 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
       write_checkpoint();
       progress.update(world.fluid.time(), totals.wall_time);
       publish();
+      offer_live();
     }
   } catch (const sph::DivergenceError &e) {
     divergence = Divergence{e.what(), e.check};

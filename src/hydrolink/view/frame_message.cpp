@@ -16,21 +16,26 @@ void put(std::string &out, const T &value) {
 
 }  // namespace
 
-std::string encode_frame(double time, const io::FluidFrame &fluid, const io::SurfaceFrame &bodies) {
+std::string encode_frame(double time, const io::FluidFrame &fluid, const io::SurfaceFrame &bodies,
+                         const RunStatus &status) {
   const auto n = std::uint32_t(fluid.x.size());
   const auto nv = std::uint32_t(bodies.vertices.size()),
              nt = std::uint32_t(bodies.triangles.size());
   std::string out;
-  out.reserve(32 + 20 * std::size_t(n) + 12 * std::size_t(nv) + 16 * std::size_t(nt));
-  out.append("HLF1", 4);
+  out.reserve(40 + 28 * std::size_t(n) + 12 * std::size_t(nv) + 16 * std::size_t(nt));
+  out.append("HLF2", 4);
   put(out, n);
   put(out, time);
   put(out, float(fluid.particle_radius));
   put(out, nv);
   put(out, nt);
+  put(out, std::uint32_t(status.live) | std::uint32_t(status.paused) << 1);
+  put(out, float(status.real_time_factor));
   put(out, std::uint32_t{0});
   for (const Vec3f &x : fluid.x) put(out, x);
   for (const Vec3f &v : fluid.v) put(out, v.norm());
+  for (const float p : fluid.pressure) put(out, p);
+  for (const float rho : fluid.density) put(out, rho);
   for (const std::int32_t phase : fluid.phase) put(out, std::uint32_t(phase));
   for (const Vec3f &x : bodies.vertices) put(out, x);
   for (const auto &t : bodies.triangles) put(out, t);

@@ -39,13 +39,34 @@ std::string read_file(const std::filesystem::path &file) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+int on_websocket_connect(const mg_connection *, void *) { return 0; }  // 0: accept
+
+void on_websocket_ready(mg_connection *connection, void *data) {
+  static_cast<Broadcast *>(data)->open(connection);
+}
+
+int on_websocket_data(mg_connection *connection, int bits, char *text, size_t size, void *data) {
+  return static_cast<Broadcast *>(data)->receive(connection, bits, text, size) ? 1 : 0;
+}
+
+void on_websocket_close(const mg_connection *connection, void *data) {
+  static_cast<Broadcast *>(data)->close(const_cast<mg_connection *>(connection));
+}
+
 }  // namespace
 
-HttpServer::HttpServer(const std::string &host, int port, std::map<std::string, Handler> routes)
+HttpServer::HttpServer(const std::string &host, int port, std::map<std::string, Handler> routes,
+                       std::optional<WebSocketRoute> websocket)
     : routes_(std::move(routes)) {
+  if (websocket) broadcast_ = std::make_unique<Broadcast>(std::move(*websocket));
   mg_init_library(0);
   const std::string listen = fmt::format("{}:{}", host, port);
-  const char *options[] = {"listening_ports", listen.c_str(), "num_threads", "4", nullptr};
+  const std::string threads = std::to_string(kMaxWebSocketClients + 4);
+  // Pings every 5 s; a client that answers none of several is closed.
+  const char *options[] = {"listening_ports",  listen.c_str(), "num_threads",
+                           threads.c_str(),    "enable_websocket_ping_pong",
+                           "yes",              "websocket_timeout_ms",
+                           "5000",             nullptr};
   mg_callbacks callbacks{};
   context_ = mg_start(&callbacks, nullptr, options);
   if (!context_) {
@@ -53,6 +74,10 @@ HttpServer::HttpServer(const std::string &host, int port, std::map<std::string, 
     throw std::runtime_error(fmt::format("cannot listen on {} (in use?)", listen));
   }
   mg_set_request_handler(context_, "/", on_request, this);
+  if (broadcast_)
+    mg_set_websocket_handler(context_, broadcast_->path().c_str(), on_websocket_connect,
+                             on_websocket_ready, on_websocket_data, on_websocket_close,
+                             broadcast_.get());
   mg_server_port ports[1];
   if (mg_get_server_ports(context_, 1, ports) > 0) port_ = ports[0].port;
 }

@@ -1,6 +1,7 @@
 #include "hydrolink/view/replay.hpp"
 
 #include "hydrolink/io/frames_csv.hpp"
+#include "hydrolink/io/vtk_read.hpp"
 #include "hydrolink/view/frame_message.hpp"
 
 #include <nlohmann/json.hpp>
