@@ -121,6 +121,9 @@ endfunction()
 _cli_script(cli.render render.sh 120)
 # `hydrolink view`: the replay page in headless Chromium, and paths outside the page (404).
 _cli_script(cli.view view.sh 180)
+# `hydrolink run --view`: the live page in headless Chromium, two clients, a garbage frame, a
+# client that never reads; the frames byte-identical to a run without viewer.
+_cli_script(cli.live_view live_view.sh 300)
 # SIGINT / SIGTERM: exit 130 / 143, summary and a checkpoint that --resume accepts.
 _cli_script(cli.interrupt interrupt.sh 180)
 # The command line's OpenMP wait setting, as summary.json reports it.

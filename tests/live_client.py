@@ -3,12 +3,15 @@
 
   live_client.py frames HOST PORT N       receive N frames; print "time particles flags" of each
   live_client.py send HOST PORT TEXT      send TEXT, then print the next frame's line
-  live_client.py stall HOST PORT SECONDS  connect, never read for SECONDS, then close
+  live_client.py stall HOST PORT SECONDS  connect with a small receive buffer, read nothing
+                                          until SIGUSR1 (or SECONDS), then count the frames that
+                                          had come
   live_client.py garbage HOST PORT        send bytes that are no WebSocket frame; exit 0 when
                                           the server closes this connection within 10 s
 """
 import base64
 import os
+import signal
 import socket
 import struct
 import sys
@@ -93,9 +96,22 @@ def main():
         send(s, 0x1, sys.argv[4].encode())
         print(frame_line(message(s)[1]), flush=True)
     elif mode == "stall":
+        go_on = []
+        signal.signal(signal.SIGUSR1, lambda *_: go_on.append(True))
         s = connect(host, port, receive_buffer=4096)
-        print("stalled", flush=True)
-        time.sleep(float(sys.argv[4]))
+        deadline = time.monotonic() + float(sys.argv[4])
+        while not go_on and time.monotonic() < deadline:
+            time.sleep(0.05)
+        # What had come: the messages the socket buffers held, until 2 s without more.
+        s.settimeout(2)
+        count = 0
+        try:
+            while True:
+                message(s)
+                count += 1
+        except (EOFError, ConnectionResetError, socket.timeout):
+            pass
+        print(count)
     elif mode == "garbage":
         s = connect(host, port)
         s.sendall(b"\x00\xff not a websocket frame at all \xff" * 8)

@@ -1,13 +1,14 @@
-// `hydrolink view`: plays a run's frames. /api/frames lists them (frame, time, particles);
-// /api/frame/K sends one in the binary layout of src/hydrolink/view/frame_message.hpp. The
-// particles are shaded sphere sprites coloured by speed; moving links opaque, static models
-// see-through, as `hydrolink render` draws them.
+// The viewer's page. /api/info says whether this is a running simulation (`hydrolink run
+// --view`: frames arrive on the WebSocket /api/live, pause and resume go back on it) or a
+// replay (`hydrolink view`: /api/frames lists the frames, /api/frame/K sends one). Both send
+// frames in the layout of src/hydrolink/view/frame_message.hpp. The particles are shaded sphere
+// sprites coloured by speed, pressure, density or fluid, with the colours of `hydrolink
+// render`; moving links are opaque, static models see-through.
 import * as THREE from 'three';
 import { OrbitControls } from '/OrbitControls.js';
 
-const status = document.getElementById('status');
-const timeline = document.getElementById('timeline');
-const playButton = document.getElementById('play');
+const $ = (id) => document.getElementById(id);
+const status = $('status');
 
 const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
 renderer.setPixelRatio(window.devicePixelRatio);
@@ -24,26 +25,46 @@ const sun = new THREE.DirectionalLight(0xffffff, 1.2);
 sun.position.set(-1, -2, 3);
 scene.add(sun);
 
-// Sphere sprites: the point's size is the particle's diameter in pixels at its depth.
+// The colour maps of src/hydrolink/render/colors.cpp.
+const ramps = {
+  ocean: [[0.03, 0.15, 0.45], [0.08, 0.42, 0.80], [0.35, 0.75, 0.95], [0.70, 0.93, 1.00]],
+  coolWarm: [[0.230, 0.299, 0.754], [0.552, 0.690, 0.996], [0.866, 0.866, 0.866],
+    [0.956, 0.604, 0.486], [0.706, 0.016, 0.150]],
+};
+const phaseColors = [[0.10, 0.40, 0.80], [0.90, 0.55, 0.10], [0.20, 0.65, 0.30],
+  [0.80, 0.20, 0.20], [0.55, 0.35, 0.75], [0.55, 0.55, 0.55]];
+const glslColor = (c) => `vec3(${c.map((x) => x.toFixed(3)).join(', ')})`;
+const glslRamp = (name, stops) => `
+    vec3 ${name}(float t) {
+      t = clamp(t, 0.0, 1.0) * ${(stops.length - 1).toFixed(1)};
+      ${stops.slice(0, -1).map((c, k) => `if (t <= ${(k + 1).toFixed(1)}) return mix(${glslColor(c)}, ${glslColor(stops[k + 1])}, t - ${k.toFixed(1)});`).join('\n      ')}
+      return ${glslColor(stops[stops.length - 1])};
+    }`;
+
+// Sphere sprites: the point's size is the particle's diameter in pixels at its depth. `map`:
+// 0 ocean (speed), 1 cool-warm (pressure, density), 2 the phase colours.
 const particleMaterial = new THREE.ShaderMaterial({
-  uniforms: { radius: { value: 0.01 }, pixels: { value: 1 }, top: { value: 1 } },
+  uniforms: { radius: { value: 0.01 }, pixels: { value: 1 }, lo: { value: 0 }, hi: { value: 1 },
+    map: { value: 0 } },
   vertexShader: `
-    attribute float speed;
-    uniform float radius, pixels, top;
+    attribute float value;
+    uniform float radius, pixels, lo, hi;
     varying float s;
     void main() {
       vec4 view = modelViewMatrix * vec4(position, 1.0);
       gl_Position = projectionMatrix * view;
       gl_PointSize = max(1.0, 2.0 * radius * pixels / -view.z);
-      s = clamp(speed / top, 0.0, 1.0);
+      s = hi > lo ? (value - lo) / (hi - lo) : 0.5;
     }`,
   fragmentShader: `
+    uniform int map;
     varying float s;
-    vec3 ocean(float t) {  // render/colors.cpp's speed ramp
-      vec3 a = vec3(0.03, 0.15, 0.45), b = vec3(0.08, 0.42, 0.80);
-      vec3 c = vec3(0.35, 0.75, 0.95), d = vec3(0.70, 0.93, 1.00);
-      t *= 3.0;
-      return t < 1.0 ? mix(a, b, t) : t < 2.0 ? mix(b, c, t - 1.0) : mix(c, d, t - 2.0);
+    ${glslRamp('ocean', ramps.ocean)}
+    ${glslRamp('coolWarm', ramps.coolWarm)}
+    vec3 phase(float k) {
+      int i = int(mod(k + 0.5, ${phaseColors.length}.0));
+      ${phaseColors.map((c, k) => `if (i == ${k}) return ${glslColor(c)};`).join('\n      ')}
+      return vec3(0.5);
     }
     void main() {
       vec2 p = 2.0 * gl_PointCoord - 1.0;
@@ -51,7 +72,8 @@ const particleMaterial = new THREE.ShaderMaterial({
       if (r2 > 1.0) discard;
       vec3 n = vec3(p.x, -p.y, sqrt(1.0 - r2));
       float light = 0.4 + 0.6 * max(0.0, dot(n, normalize(vec3(-0.35, 0.6, 0.72))));
-      gl_FragColor = vec4(ocean(s) * light, 1.0);
+      vec3 c = map == 0 ? ocean(s) : map == 1 ? coolWarm(s) : phase(s);
+      gl_FragColor = vec4(c * light, 1.0);
     }`,
 });
 const particleGeometry = new THREE.BufferGeometry();
@@ -66,13 +88,16 @@ scene.add(new THREE.Mesh(bodyGeometry.fixed, new THREE.MeshLambertMaterial({
 function decode(buffer) {
   const head = new DataView(buffer);
   const magic = String.fromCharCode(...new Uint8Array(buffer, 0, 4));
-  if (magic !== 'HLF1') throw new Error('not a hydrolink frame');
+  if (magic !== 'HLF2') throw new Error('not a hydrolink frame');
   const n = head.getUint32(4, true), nv = head.getUint32(20, true), nt = head.getUint32(24, true);
-  let at = 32;
+  const flags = head.getUint32(28, true);
+  let at = 40;
   const take = (Type, count) => { const a = new Type(buffer, at, count); at += 4 * count; return a; };
   return {
     time: head.getFloat64(8, true), radius: head.getFloat32(16, true),
-    positions: take(Float32Array, 3 * n), speed: take(Float32Array, n), phase: take(Uint32Array, n),
+    live: (flags & 1) !== 0, paused: (flags & 2) !== 0, realTimeFactor: head.getFloat32(32, true),
+    positions: take(Float32Array, 3 * n), speed: take(Float32Array, n),
+    pressure: take(Float32Array, n), density: take(Float32Array, n), phase: take(Uint32Array, n),
     vertices: take(Float32Array, 3 * nv), triangles: take(Uint32Array, 3 * nt), body: take(Int32Array, nt),
   };
 }
@@ -89,7 +114,67 @@ function showBodies(f) {
   }
 }
 
-let framed = false, top = 0;
+// Colour: the range grows over the frames seen (speed from 0), so colours stay comparable
+// from frame to frame; it starts again when the quantity changes.
+const colorBy = $('color-by');
+let range = null;
+function percentile(values, q) {
+  const sorted = Float32Array.from(values).sort();
+  return sorted.length ? sorted[Math.floor(q * (sorted.length - 1))] : 0;
+}
+function showColors(f) {
+  const by = colorBy.value;
+  const values = by === 'phase' ? Float32Array.from(f.phase) : f[by];
+  particleGeometry.setAttribute('value', new THREE.BufferAttribute(values, 1));
+  const u = particleMaterial.uniforms;
+  u.map.value = by === 'speed' ? 0 : by === 'phase' ? 2 : 1;
+  if (by !== 'phase' && values.length) {
+    const lo = by === 'speed' ? 0 : percentile(values, 0.01), hi = percentile(values, 0.99);
+    range = range ? [Math.min(range[0], lo), Math.max(range[1], hi)] : [lo, hi];
+    if (range[1] - range[0] < 1e-6) range[1] = range[0] + 1e-6;
+    [u.lo.value, u.hi.value] = range;
+  }
+  $('quantity').textContent = { speed: 'speed (m/s)', pressure: 'pressure (Pa)', density: 'density (kg/m\u00b3)', phase: 'fluid' }[by];
+  $('scale').style.display = by === 'phase' ? 'none' : '';
+  if (range && by !== 'phase') {
+    $('hi').textContent = range[1].toPrecision(3);
+    $('lo').textContent = range[0].toPrecision(3);
+    const stops = by === 'speed' ? ramps.ocean : ramps.coolWarm;
+    $('ramp').style.background = `linear-gradient(to top, ${stops.map((c) => `rgb(${c.map((x) => Math.round(255 * x)).join(',')})`).join(', ')})`;
+  }
+  const phases = by === 'phase' ? [...new Set(f.phase)].sort((a, b) => a - b) : [];
+  $('phases').innerHTML = phases.map((k) => `<div>fluid ${k}<span style="background: rgb(${phaseColors[k % phaseColors.length].map((x) => Math.round(255 * x)).join(',')})"></span></div>`).join('');
+}
+
+// The follow camera: the link's surface centre, from the frame's triangles of that body; the
+// camera keeps its offset from it as the link moves.
+const follow = $('follow');
+let followed = null;  // the centre the camera was last moved with
+function centreOf(f, body) {
+  const seen = new Set(), c = new THREE.Vector3();
+  for (let t = 0; t < f.body.length; ++t)
+    if (f.body[t] === body) for (let j = 0; j < 3; ++j) seen.add(f.triangles[3 * t + j]);
+  if (!seen.size) return null;
+  for (const v of seen) c.add(new THREE.Vector3(f.vertices[3 * v], f.vertices[3 * v + 1], f.vertices[3 * v + 2]));
+  return c.divideScalar(seen.size);
+}
+function followLink(f) {
+  const body = Number(follow.value);
+  const centre = body > 0 ? centreOf(f, body) : null;
+  if (!centre) { followed = null; return; }
+  if (followed) {
+    const move = centre.clone().sub(followed);
+    camera.position.add(move);
+    controls.target.add(move);
+  } else {  // just chosen: look at the link from where the camera is
+    camera.position.add(centre.clone().sub(controls.target));
+    controls.target.copy(centre);
+  }
+  followed = centre;
+  controls.update();
+}
+
+let framed = false;
 // The first frame sets the camera: the fluid's box from the front left, above.
 function frameCamera(f) {
   const box = new THREE.Box3().setFromBufferAttribute(particleGeometry.getAttribute('position'));
@@ -101,55 +186,28 @@ function frameCamera(f) {
   framed = true;
 }
 
-function show(f, k) {
+let shown = null, dirty = true;
+function show(f, label) {
+  shown = f;
   particleGeometry.setAttribute('position', new THREE.BufferAttribute(f.positions, 3));
-  particleGeometry.setAttribute('speed', new THREE.BufferAttribute(f.speed, 1));
   particleGeometry.computeBoundingSphere();
-  const sorted = Float32Array.from(f.speed).sort();
-  top = Math.max(top, sorted.length ? sorted[Math.floor(0.99 * (sorted.length - 1))] : 0, 1e-6);
-  particleMaterial.uniforms.top.value = top;
   particleMaterial.uniforms.radius.value = f.radius;
-  document.getElementById('hi').textContent = top.toPrecision(3);
+  showColors(f);
   showBodies(f);
   if (!framed) frameCamera(f);
+  followLink(f);
   const n = f.speed.length;
-  status.textContent = `t = ${f.time.toFixed(3)} s, ${n} particles, frame ${k + 1} of ${frames.length}`;
-  Object.assign(status.dataset, { frame: String(frames[k].frame), time: String(f.time), particles: String(n) });
+  status.textContent = `t = ${f.time.toFixed(3)} s, ${n} particles, ${label}`;
+  Object.assign(status.dataset, { time: String(f.time), particles: String(n) });
   dirty = true;
 }
+colorBy.onchange = () => { range = null; if (shown) show(shown, status.textContent.split(', ').slice(2).join(', ')); };
+follow.onchange = () => { followed = null; if (shown) { followLink(shown); dirty = true; } };
 
-let frames = [], current = -1, wanted = 0, loading = false;
-async function load() {  // one request at a time; the newest wish wins
-  if (loading || wanted === current) return;
-  loading = true;
-  const k = wanted;
-  try {
-    const response = await fetch(`/api/frame/${frames[k].frame}`);
-    show(decode(await response.arrayBuffer()), k);
-    current = k;
-  } finally {
-    loading = false;
-  }
-  load();
-}
-
-function go(k) {
-  wanted = Math.max(0, Math.min(frames.length - 1, k));
-  timeline.value = String(wanted);
-  load();
-}
-
-let playing = false, playhead = 0, last = 0, dirty = true;
 controls.addEventListener('change', () => { dirty = true; });
+let onTick = () => {};
 function tick(now) {
-  if (playing && frames.length) {
-    playhead += (now - last) / 1000 * Number(document.getElementById('speed').value);
-    let k = wanted;
-    while (k + 1 < frames.length && frames[k + 1].time <= playhead) ++k;
-    if (k !== wanted) go(k);
-    if (k === frames.length - 1) setPlaying(false);
-  }
-  last = now;
+  onTick(now);
   controls.update();
   if (dirty) {  // drawn only when something changed: software WebGL is slow, and a page idles
     particleMaterial.uniforms.pixels.value = renderer.domElement.height / (2 * Math.tan(camera.fov * Math.PI / 360));
@@ -159,17 +217,6 @@ function tick(now) {
   }
   requestAnimationFrame(tick);
 }
-
-function setPlaying(on) {
-  playing = on;
-  if (on) playhead = frames[wanted].time;
-  playButton.textContent = on ? 'pause' : 'play';
-}
-
-playButton.onclick = () => setPlaying(!playing);
-document.getElementById('back').onclick = () => { setPlaying(false); go(wanted - 1); };
-document.getElementById('forward').onclick = () => { setPlaying(false); go(wanted + 1); };
-timeline.oninput = () => { setPlaying(false); go(Number(timeline.value)); };
 window.onresize = () => {
   camera.aspect = window.innerWidth / window.innerHeight;
   camera.updateProjectionMatrix();
@@ -177,16 +224,85 @@ window.onresize = () => {
   dirty = true;
 };
 
-// For tests and scripts: where a world point lands on the canvas, in CSS pixels.
+// A running simulation: every message is the newest frame; the pause button holds the run.
+function watchLive() {
+  const socket = new WebSocket(`ws://${location.host}/api/live`);
+  socket.binaryType = 'arraybuffer';
+  let received = 0;
+  socket.onmessage = (event) => {
+    const f = decode(event.data);
+    status.dataset.frame = String(received++);
+    status.dataset.paused = String(f.paused);
+    status.dataset.realTimeFactor = String(f.realTimeFactor);
+    $('pause').textContent = f.paused ? 'resume' : 'pause';
+    show(f, `real-time factor ${f.realTimeFactor.toPrecision(3)}${f.paused ? ', paused' : ''}`);
+  };
+  socket.onclose = () => { status.textContent += ' (the run has ended or stopped)'; status.dataset.closed = 'true'; };
+  $('pause').onclick = () => socket.send(status.dataset.paused === 'true' ? 'resume' : 'pause');
+}
+
+// A finished run: the timeline, play, pause and frame stepping.
+async function replay() {
+  const timeline = $('timeline'), playButton = $('play');
+  const frames = (await (await fetch('/api/frames')).json()).frames;
+  let current = -1, wanted = 0, loading = false;
+  async function load() {  // one request at a time; the newest wish wins
+    if (loading || wanted === current) return;
+    loading = true;
+    const k = wanted;
+    try {
+      const response = await fetch(`/api/frame/${frames[k].frame}`);
+      const f = decode(await response.arrayBuffer());
+      status.dataset.frame = String(frames[k].frame);
+      show(f, `frame ${k + 1} of ${frames.length}`);
+      current = k;
+    } finally {
+      loading = false;
+    }
+    load();
+  }
+  function go(k) {
+    wanted = Math.max(0, Math.min(frames.length - 1, k));
+    timeline.value = String(wanted);
+    load();
+  }
+  let playing = false, playhead = 0, last = 0;
+  function setPlaying(on) {
+    playing = on;
+    if (on) playhead = frames[wanted].time;
+    playButton.textContent = on ? 'pause' : 'play';
+  }
+  onTick = (now) => {
+    if (playing && frames.length) {
+      playhead += (now - last) / 1000 * Number($('speed').value);
+      let k = wanted;
+      while (k + 1 < frames.length && frames[k + 1].time <= playhead) ++k;
+      if (k !== wanted) go(k);
+      if (k === frames.length - 1) setPlaying(false);
+    }
+    last = now;
+  };
+  playButton.onclick = () => setPlaying(!playing);
+  $('back').onclick = () => { setPlaying(false); go(wanted - 1); };
+  $('forward').onclick = () => { setPlaying(false); go(wanted + 1); };
+  timeline.oninput = () => { setPlaying(false); go(Number(timeline.value)); };
+  timeline.max = String(Math.max(0, frames.length - 1));
+  if (frames.length) go(0);
+}
+
+// For tests and scripts: where a world point lands on the canvas, in CSS pixels, and the
+// positions of the frame shown.
 window.hydrolinkView = {
   scene,
+  positions: () => (shown ? Array.from(shown.positions) : []),
   project(x, y, z) {
     const p = new THREE.Vector3(x, y, z).project(camera);
     return [(p.x + 1) / 2 * window.innerWidth, (1 - p.y) / 2 * window.innerHeight];
   },
 };
 
-frames = (await (await fetch('/api/frames')).json()).frames;
-timeline.max = String(Math.max(0, frames.length - 1));
-if (frames.length) go(0);
+const info = await (await fetch('/api/info')).json();
+document.body.classList.add(info.live ? 'live' : 'replay');
+info.links.forEach((name, k) => follow.add(new Option(`follow ${name}`, String(k + 1))));
+if (info.live) watchLive(); else await replay();
 requestAnimationFrame(tick);

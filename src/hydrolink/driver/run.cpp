@@ -133,13 +133,17 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   double next_publication = 0.0, next_offer = 0.0;  // wall-clock seconds since run_start
   auto publish = [&] {
     if (!publisher || seconds_since(run_start) < next_publication) return;
+    const auto start = Clock::now();
     next_publication = seconds_since(run_start) + 1.0 / options.publish_rate;
     publisher->publish(snapshot_now(), real_time_factor());
+    totals.output_time += seconds_since(start);
   };
   auto offer_live = [&] {
     if (!options.live || !options.live->watched() || seconds_since(run_start) < next_offer) return;
+    const auto start = Clock::now();
     next_offer = seconds_since(run_start) + 1.0 / options.live->rate();
     options.live->offer(snapshot_now(), real_time_factor());
+    totals.output_time += seconds_since(start);
   };
   auto write_frame = [&] {
     if (!frames) return;

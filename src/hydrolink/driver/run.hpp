@@ -33,7 +33,8 @@ struct RunTotals {
   int frames = 0;
   double sim_time = 0.0;
   double wall_time = 0.0;                                   // s spent stepping (output excluded)
-  double output_time = 0.0;                                 // s spent writing frames
+  // s spent writing frames and handing snapshots to the publisher and the live viewer
+  double output_time = 0.0;
   double check_time = 0.0;  // s of wall_time spent in the divergence checks
   double density_error_sum = 0.0, density_error_max = 0.0;  // fractions, per-step averages
   long long density_iterations = 0, divergence_iterations = 0, viscosity_iterations = 0;

@@ -1,5 +1,6 @@
 #include "hydrolink/view/replay.hpp"
 
+#include "hydrolink/io/csv_file.hpp"
 #include "hydrolink/io/frames_csv.hpp"
 #include "hydrolink/io/vtk_read.hpp"
 #include "hydrolink/view/frame_message.hpp"
@@ -7,12 +8,36 @@
 #include <nlohmann/json.hpp>
 
 #include <charconv>
+#include <fstream>
 
 namespace hydrolink::view {
+namespace {
+
+// The moving links, "model::link", in the order of the first time in DIR/bodies.csv (none
+// without the file: the world has no moving link).
+nlohmann::json link_names(const std::filesystem::path &dir) {
+  nlohmann::json names = nlohmann::json::array();
+  std::ifstream in(dir / "bodies.csv");
+  std::string line, first_time;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    const std::vector<std::string> c = io::split_csv_row(line);
+    if (c.size() < 3) break;
+    if (first_time.empty()) first_time = c[0];
+    if (c[0] != first_time) break;
+    names.push_back(c[1] + "::" + c[2]);
+  }
+  return names;
+}
+
+}  // namespace
 
 std::map<std::string, Handler> replay_routes(const std::filesystem::path &dir) {
   io::read_frame_index(dir);  // refuse a directory that is not a run's output now
   std::map<std::string, Handler> routes;
+  const Response info{200, "application/json",
+                      nlohmann::json{{"live", false}, {"links", link_names(dir)}}.dump()};
+  routes["/api/info"] = [info](const std::string &) { return info; };
   routes["/api/frames"] = [dir](const std::string &) {
     nlohmann::json frames = nlohmann::json::array();
     for (const io::FrameRow &row : io::read_frame_index(dir))

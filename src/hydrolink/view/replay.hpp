@@ -1,4 +1,5 @@
-// `hydrolink view DIR`: a run's output for the viewer's page. /api/frames is the frame index
+// `hydrolink view DIR`: a run's output for the viewer's page. /api/info says it is a replay and
+// names the moving links (from bodies.csv); /api/frames is the frame index
 // (JSON: frame, time and particles of each row of frames.csv); /api/frame/K is frame K (numbered
 // as in frames.csv) in the layout of frame_message.hpp. Files are read when asked for, so a run
 // still writing can be watched up to its last frame.
