@@ -96,7 +96,7 @@ int run_command(const RunArgs &args) {
   options.checkpoint_every = args.checkpoint_every;
   options.resume = args.resume;
   options.interrupt = &g_interrupt;
-  std::unique_ptr<driver::LiveSink> live;
+  std::unique_ptr<io::LiveSink> live;
   if (args.view) {
     live = app::start_live_view(config, args.view_host, *args.view);
     options.live = live.get();

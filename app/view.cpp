@@ -46,7 +46,7 @@ int view_command(const ViewArgs &a) {
   return 0;
 }
 
-std::unique_ptr<driver::LiveSink> start_live_view(const scene::WorldConfig &config,
+std::unique_ptr<io::LiveSink> start_live_view(const scene::WorldConfig &config,
                                                   const std::string &host, int port) {
   std::unique_ptr<view::LiveView> live;
   try {

@@ -2,7 +2,7 @@
 // run live (src/hydrolink/view/, web/).
 #pragma once
 
-#include "hydrolink/driver/live_sink.hpp"
+#include "hydrolink/io/live_sink.hpp"
 #include "hydrolink/scene/world_config.hpp"
 
 #include <CLI/CLI.hpp>
@@ -25,7 +25,7 @@ int view_command(const ViewArgs &args);
 
 // Starts the live viewer of a run and prints its address. Throws InputError when it cannot
 // listen on host:port.
-std::unique_ptr<driver::LiveSink> start_live_view(const scene::WorldConfig &config,
+std::unique_ptr<io::LiveSink> start_live_view(const scene::WorldConfig &config,
                                                   const std::string &host, int port);
 
 }  // namespace hydrolink::app

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "hydrolink/driver/build.hpp"
-#include "hydrolink/driver/live_sink.hpp"
+#include "hydrolink/io/live_sink.hpp"
 
 #include <array>
 #include <atomic>
@@ -18,7 +18,7 @@ struct RunOptions {
   bool progress = false;
   bool write_frames = true;
   double publish_rate = 0.0;  // gz-transport publications per wall-clock second; 0: off
-  LiveSink *live = nullptr;   // the live viewer, if any (not owned)
+  io::LiveSink *live = nullptr;  // the live viewer, if any (not owned)
   // Simulated seconds between checkpoints (out/checkpoints/checkpoint_NNNNNN.bin); 0: none.
   double checkpoint_every = 0.0;
   // A checkpoint of this world to continue from instead of t = 0.

@@ -62,11 +62,16 @@ HttpServer::HttpServer(const std::string &host, int port, std::map<std::string, 
   mg_init_library(0);
   const std::string listen = fmt::format("{}:{}", host, port);
   const std::string threads = std::to_string(kMaxWebSocketClients + 4);
-  // Pings every 5 s; a client that answers none of several is closed.
-  const char *options[] = {"listening_ports",  listen.c_str(), "num_threads",
-                           threads.c_str(),    "enable_websocket_ping_pong",
-                           "yes",              "websocket_timeout_ms",
-                           "5000",             nullptr};
+  // civetweb pings a client every 5 s and closes one that has answered none for 30 s.
+  const char *options[] = {"listening_ports",
+                           listen.c_str(),
+                           "num_threads",
+                           threads.c_str(),
+                           "enable_websocket_ping_pong",
+                           "yes",
+                           "websocket_timeout_ms",
+                           "5000",
+                           nullptr};
   mg_callbacks callbacks{};
   context_ = mg_start(&callbacks, nullptr, options);
   if (!context_) {

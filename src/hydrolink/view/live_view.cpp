@@ -14,8 +14,9 @@ LiveView::LiveView(const scene::WorldConfig &config, const std::string &host, in
   std::map<std::string, Handler> routes = page_routes(web_dir);
   nlohmann::json links = nlohmann::json::array();
   for (const scene::Link &l : config.links) links.push_back(l.model + "::" + l.name);
-  const Response info{200, "application/json",
-                      nlohmann::json{{"live", true}, {"world", config.name}, {"links", links}}.dump()};
+  const Response info{
+      200, "application/json",
+      nlohmann::json{{"live", true}, {"world", config.name}, {"links", links}}.dump()};
   routes["/api/info"] = [info](const std::string &) { return info; };
   WebSocketRoute live{"/api/live", [this](const std::string &text) { return command(text); },
                       [this](int clients) {

@@ -6,7 +6,7 @@
 // tab never holds it. Any other message closes that client's connection.
 #pragma once
 
-#include "hydrolink/driver/live_sink.hpp"
+#include "hydrolink/io/live_sink.hpp"
 #include "hydrolink/io/body_surfaces.hpp"
 #include "hydrolink/scene/world_config.hpp"
 #include "hydrolink/view/http_server.hpp"
@@ -18,7 +18,7 @@
 
 namespace hydrolink::view {
 
-class LiveView final : public driver::LiveSink {
+class LiveView final : public io::LiveSink {
  public:
   static constexpr double kRate = 30.0;
 

@@ -8,7 +8,7 @@
 #include <atomic>
 #include <memory>
 
-namespace hydrolink::driver {
+namespace hydrolink::io {
 
 class LiveSink {
  public:
@@ -23,4 +23,4 @@ class LiveSink {
   virtual void wait_while_paused(const std::atomic<bool> *interrupt) = 0;
 };
 
-}  // namespace hydrolink::driver
+}  // namespace hydrolink::io
