@@ -290,11 +290,12 @@ async function replay() {
   if (frames.length) go(0);
 }
 
-// For tests and scripts: where a world point lands on the canvas, in CSS pixels, and the
-// positions of the frame shown.
+// For tests and scripts: where a world point lands on the canvas, in CSS pixels; the
+// positions of the frame shown; the followed link's centre.
 window.hydrolinkView = {
   scene,
   positions: () => (shown ? Array.from(shown.positions) : []),
+  followed: () => (followed ? followed.toArray() : null),
   project(x, y, z) {
     const p = new THREE.Vector3(x, y, z).project(camera);
     return [(p.x + 1) / 2 * window.innerWidth, (1 - p.y) / 2 * window.innerHeight];

@@ -39,6 +39,15 @@ try {
   console.log(`paused: ${s.text}; a second page: ${o.text}`);
   if (Number(s.time) !== held || o.paused !== 'true' || Number(o.time) !== held) fail('the run went on while paused');
 
+  // HYDROLINK_FOLLOW (a link, model::link), HYDROLINK_COLOR and HYDROLINK_SCREENSHOT (a PNG of
+  // the paused page, 1280 x 720) make the picture in docs/viewer.md.
+  if (process.env.HYDROLINK_SCREENSHOT) {
+    await page.setViewportSize({ width: 1280, height: 720 });
+    if (process.env.HYDROLINK_FOLLOW) await page.selectOption('#follow', { label: `follow ${process.env.HYDROLINK_FOLLOW}` });
+    if (process.env.HYDROLINK_COLOR) await page.selectOption('#color-by', process.env.HYDROLINK_COLOR);
+    await page.waitForTimeout(2000);  // the resized canvas drawn
+    await page.screenshot({ path: process.env.HYDROLINK_SCREENSHOT });
+  }
   const all = await page.evaluate(() => {
     const x = window.hydrolinkView.positions(), out = [];
     for (let i = 0; i < x.length; i += 3) out.push([x[i], x[i + 1], x[i + 2]]);
