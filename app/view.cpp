@@ -18,6 +18,16 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_view_signal(int) { g_stop.store(true); }
 
+// A port in use or a page file missing is the user's to fix (exit code 2, naming the option).
+template <class Make>
+auto or_input_error(const std::string &option, Make make) {
+  try {
+    return make();
+  } catch (const std::runtime_error &e) {
+    throw InputError(fmt::format("{}: {}", option, e.what()));
+  }
+}
+
 }  // namespace
 
 CLI::App *add_view_command(CLI::App &app, ViewArgs &a) {
@@ -36,7 +46,9 @@ CLI::App *add_view_command(CLI::App &app, ViewArgs &a) {
 int view_command(const ViewArgs &a) {
   std::map<std::string, view::Handler> routes = view::replay_routes(a.dir);
   routes.merge(view::page_routes(HYDROLINK_WEB_DIR));
-  const view::HttpServer server(a.host, a.port, std::move(routes));
+  const auto server = or_input_error(fmt::format("--port {}", a.port), [&] {
+    return view::HttpServer(a.host, a.port, std::move(routes));
+  });
   std::signal(SIGINT, on_view_signal);
   std::signal(SIGTERM, on_view_signal);
   fmt::print("hydrolink view: playing {} at http://{}:{}/ (Ctrl-C to stop)\n", a.dir, a.host,
@@ -48,12 +60,9 @@ int view_command(const ViewArgs &a) {
 
 std::unique_ptr<io::LiveSink> start_live_view(const scene::WorldConfig &config,
                                                   const std::string &host, int port) {
-  std::unique_ptr<view::LiveView> live;
-  try {
-    live = std::make_unique<view::LiveView>(config, host, port, HYDROLINK_WEB_DIR);
-  } catch (const std::runtime_error &e) {
-    throw InputError(fmt::format("--view {}: {}", port, e.what()));
-  }
+  auto live = or_input_error(fmt::format("--view {}", port), [&] {
+    return std::make_unique<view::LiveView>(config, host, port, HYDROLINK_WEB_DIR);
+  });
   // Printed even under --quiet: it is how the user finds the page.
   fmt::print("hydrolink run: watch at http://{}:{}/\n", host, live->port());
   std::fflush(stdout);

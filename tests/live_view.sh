@@ -2,7 +2,7 @@
 # `hydrolink run --view` on a small world:
 #  1. the live page in headless Chromium (web/tests/live.mjs) and a second WebSocket client watch
 #     at once; a client sending a garbage frame is closed while the others go on; paths outside
-#     the page's own answer 404;
+#     the page's own answer 404; a second run asking for the same port exits with 2;
 #  2. the run's frames are byte-identical to those of a run without viewer (pause included);
 #  3. a client that never reads does not slow the run (simulated time per wall second within
 #     10 % of a run without viewer, best of three pairs on a shared machine) and is skipped
@@ -53,6 +53,10 @@ for path in /api/live /../../etc/passwd /%2e%2e/%2e%2e/etc/passwd /web/viewer.js
   [[ $code == 404 ]] || fail "GET $path answered $code"
 done
 $client garbage 127.0.0.1 "$port" || fail "a garbage WebSocket frame did not close its connection"
+code=0
+"$hydrolink" run "$world" --view "$port" --until 0.01 --quiet --out "$work/taken" 2>"$work/taken.log" || code=$?
+echo "a second run on the same port: exit $code, $(cat "$work/taken.log")"
+((code == 2)) && grep -q -- "--view $port" "$work/taken.log" || fail "a taken port did not give exit 2 naming --view"
 particles=$(awk -F, 'NR == 2 { print $6 }' "$work/live/frames.csv")
 (cd "$here/../web" && node tests/live.mjs "http://127.0.0.1:$port/" "$particles")
 wait "$watcher" || fail "the second client lost its connection"

@@ -186,9 +186,10 @@ function frameCamera(f) {
   framed = true;
 }
 
-let shown = null, dirty = true;
+let shown = null, shownLabel = '', dirty = true;
 function show(f, label) {
   shown = f;
+  shownLabel = label;
   particleGeometry.setAttribute('position', new THREE.BufferAttribute(f.positions, 3));
   particleGeometry.computeBoundingSphere();
   particleMaterial.uniforms.radius.value = f.radius;
@@ -201,7 +202,7 @@ function show(f, label) {
   Object.assign(status.dataset, { time: String(f.time), particles: String(n) });
   dirty = true;
 }
-colorBy.onchange = () => { range = null; if (shown) show(shown, status.textContent.split(', ').slice(2).join(', ')); };
+colorBy.onchange = () => { range = null; if (shown) show(shown, shownLabel); };
 follow.onchange = () => { followed = null; if (shown) { followLink(shown); dirty = true; } };
 
 controls.addEventListener('change', () => { dirty = true; });
