@@ -11,35 +11,13 @@
 #   live_view.sh HYDROLINK WORLD
 set -euo pipefail
 
-if (($# != 2)); then
-  echo "usage: $0 HYDROLINK WORLD" >&2
-  exit 64
-fi
-hydrolink=$1 world=$2
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+source "$(dirname "${BASH_SOURCE[0]}")/viewer_common.sh"
 client="/usr/bin/python3 $here/live_client.py"
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/hydrolink-live.XXXXXX")
-run=
-cleanup() {
-  [[ -n $run ]] && kill "$run" 2>/dev/null && wait "$run" 2>/dev/null
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# start_live NAME UNTIL: a live run in the background ($run); sets $port.
+# start_live NAME UNTIL: a live run in the background ($server); sets $port.
 start_live() {
-  "$hydrolink" run "$world" --view 0 --until "$2" --threads 1 --quiet --out "$work/$1" \
-    >"$work/$1.log" 2>&1 &
-  run=$!
-  port=
-  for _ in $(seq 100); do
-    port=$(grep -o '127\.0\.0\.1:[0-9]*' "$work/$1.log" | cut -d: -f2 || true)
-    [[ -n $port ]] && break
-    sleep 0.1
-  done
-  [[ -n $port ]] || fail "no address printed: $(cat "$work/$1.log")"
+  serve "$work/$1.log" "$hydrolink" run "$world" --view 0 --until "$2" --threads 1 --quiet \
+    --out "$work/$1"
 }
 
 # 1. Watchers.
@@ -47,11 +25,7 @@ start_live live 60
 echo "live at http://127.0.0.1:$port/"
 $client frames 127.0.0.1 "$port" 40 >"$work/frames.txt" &
 watcher=$!
-for path in /api/live /../../etc/passwd /%2e%2e/%2e%2e/etc/passwd /web/viewer.js; do
-  code=$(curl -s -o /dev/null -w '%{http_code}' --path-as-is "http://127.0.0.1:$port$path")
-  echo "GET $path: $code"
-  [[ $code == 404 ]] || fail "GET $path answered $code"
-done
+expect_404 /api/live /../../etc/passwd /%2e%2e/%2e%2e/etc/passwd /web/viewer.js
 $client garbage 127.0.0.1 "$port" || fail "a garbage WebSocket frame did not close its connection"
 code=0
 "$hydrolink" run "$world" --view "$port" --until 0.01 --quiet --out "$work/taken" 2>"$work/taken.log" || code=$?
@@ -62,10 +36,10 @@ particles=$(awk -F, 'NR == 2 { print $6 }' "$work/live/frames.csv")
 wait "$watcher" || fail "the second client lost its connection"
 echo "the second client got $(wc -l <"$work/frames.txt") frames, t = $(head -1 "$work/frames.txt" | cut -d' ' -f1) to $(tail -1 "$work/frames.txt" | cut -d' ' -f1) s"
 sort -g -c -k1,1 "$work/frames.txt" || fail "the second client's frames go back in time"
-kill -INT "$run"
+kill -INT "$server"
 code=0
-wait "$run" || code=$?
-run=
+wait "$server" || code=$?
+server=
 ((code == 130)) || fail "the live run ended with $code, expected 130 (SIGINT): $(cat "$work/live.log")"
 
 # 2. The same frames without a viewer, up to the live run's last one.
@@ -90,8 +64,8 @@ for attempt in 1 2 3; do
   start_live stalled 4
   $client stall 127.0.0.1 "$port" 60 >"$work/stalled.txt" &
   staller=$!
-  wait "$run"
-  run=
+  wait "$server"
+  server=
   kill -USR1 "$staller"
   wait "$staller" || fail "the stalled client: $(cat "$work/stalled.txt")"
   plain=$(sim_rate "$work/base") live=$(sim_rate "$work/stalled")
