@@ -58,21 +58,25 @@ sim_rate() {
   /usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
 print(s["sim_time_s"] / (s["wall_time_s"] + s["output_time_s"]))' "$1/summary.json"
 }
+# Runs of about 5 s: as long in simulated time as the live run's speed makes that (a sanitizer
+# build is 30 times slower), 0.2 to 4 s.
+until=$(/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
+print(round(min(4.0, max(0.2, 5 * s["real_time_factor"])), 2))' "$work/live/summary.json")
 within=0
 for attempt in 1 2 3; do
-  "$hydrolink" run "$world" --until 4 --threads 1 --quiet --out "$work/base"
-  start_live stalled 4
-  $client stall 127.0.0.1 "$port" 60 >"$work/stalled.txt" &
+  "$hydrolink" run "$world" --until "$until" --threads 1 --quiet --out "$work/base"
+  start_live stalled "$until"
+  $client stall 127.0.0.1 "$port" 600 >"$work/stalled.txt" &
   staller=$!
   wait "$server"
   server=
-  kill -USR1 "$staller"
+  kill -USR1 "$staller" 2>/dev/null || true  # it may have given up already (its own deadline)
   wait "$staller" || fail "the stalled client: $(cat "$work/stalled.txt")"
   plain=$(sim_rate "$work/base") live=$(sim_rate "$work/stalled")
   got=$(tail -1 "$work/stalled.txt")
   offered=$(/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
 print(int(30 * (s["wall_time_s"] + s["output_time_s"])))' "$work/stalled/summary.json")
-  echo "attempt $attempt: $plain simulated s per wall s without viewer, $live with a client that never reads; it got $got of about $offered frames"
+  echo "attempt $attempt, to t = $until s: $plain simulated s per wall s without viewer, $live with a client that never reads; it got $got of about $offered frames"
   ((got < offered / 2)) || fail "the stalled client got $got frames: it was not stalled"
   if awk -v a="$plain" -v b="$live" 'BEGIN { exit !(b >= a / 1.1) }'; then within=1; break; fi
 done

@@ -175,12 +175,16 @@ function followLink(f) {
 }
 
 let framed = false;
-// The first frame sets the camera: the fluid's box from the front left, above.
+// The first frame sets the camera: the fluid's box from the front left, above, its bounding
+// sphere just inside the narrower field of view.
 function frameCamera(f) {
   const box = new THREE.Box3().setFromBufferAttribute(particleGeometry.getAttribute('position'));
   if (box.isEmpty() && f.vertices.length) box.setFromArray(f.vertices);
-  const centre = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3()).length();
-  camera.position.copy(centre).add(new THREE.Vector3(0.45, -1, 0.55).normalize().multiplyScalar(1.1 * size + 1e-3));
+  const centre = box.getCenter(new THREE.Vector3()), radius = box.getSize(new THREE.Vector3()).length() / 2;
+  const vertical = camera.fov * Math.PI / 180;
+  const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * camera.aspect);
+  const distance = radius / Math.sin(Math.min(vertical, horizontal) / 2) + 1e-3;
+  camera.position.copy(centre).add(new THREE.Vector3(0.45, -1, 0.55).normalize().multiplyScalar(distance));
   controls.target.copy(centre);
   controls.update();
   framed = true;

@@ -12,7 +12,7 @@ const fail = (message) => { console.error(`FAIL: ${message}`); process.exit(1); 
 
 const browser = await launch();
 try {
-  const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
+  const page = await browser.newPage({ viewport: { width: 960, height: 720 } });
   page.on('pageerror', (e) => fail(`page error: ${e.message}`));
   const status = async (p = page) => p.$eval('#status', (s) => ({ ...s.dataset, text: s.textContent }));
   const until = (p, test, arg) => p.waitForFunction(test, arg, { timeout: 30000 });

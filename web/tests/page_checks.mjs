@@ -33,9 +33,11 @@ export function waterShares(page, samples, all) {
     const c = copy.getContext('2d');
     c.drawImage(gl, 0, 0);
     const scale = gl.width / window.innerWidth;
+    // Blue over red by more than 15 of 255: the darkest water seen through a see-through wall
+    // (two faces) is about 20, the background and the walls themselves 6 to 8.
     const isBlue = (u, v) => {
       const d = c.getImageData(Math.floor(u * scale), Math.floor(v * scale), 1, 1).data;
-      return d[2] - d[0] > 25;
+      return d[2] - d[0] > 15;
     };
     let box = [Infinity, Infinity, -Infinity, -Infinity];
     for (const p of every) {
