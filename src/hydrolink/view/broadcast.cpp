@@ -10,7 +10,6 @@ void Broadcast::send(std::shared_ptr<const std::string> message) {
   const std::lock_guard lock(mutex_);
   newest_ = message;
   for (Client &c : clients_) {
-    skipped_ += c.pending != nullptr;
     c.pending = message;
     c.wake.notify_one();
   }
@@ -19,11 +18,6 @@ void Broadcast::send(std::shared_ptr<const std::string> message) {
 int Broadcast::clients() const {
   const std::lock_guard lock(mutex_);
   return int(clients_.size());
-}
-
-long long Broadcast::skipped() const {
-  const std::lock_guard lock(mutex_);
-  return skipped_;
 }
 
 void Broadcast::run_sender(Client &client) {

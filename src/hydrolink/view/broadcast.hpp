@@ -34,8 +34,6 @@ class Broadcast {
   // new clients get the newest one first. Never waits for a client.
   void send(std::shared_ptr<const std::string> message);
   int clients() const;
-  // Messages replaced before their client's sender took them, over all clients so far.
-  long long skipped() const;
 
   // civetweb's callbacks (broadcast.cpp registers them through HttpServer).
   void open(mg_connection *connection);
@@ -56,7 +54,6 @@ class Broadcast {
   mutable std::mutex mutex_;
   std::list<Client> clients_;  // a list: a Client stays put while its thread runs
   std::shared_ptr<const std::string> newest_;
-  long long skipped_ = 0;
 };
 
 }  // namespace hydrolink::view

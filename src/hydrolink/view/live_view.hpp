@@ -31,7 +31,6 @@ class LiveView final : public io::LiveSink {
 
   int port() const { return server_->port(); }
   int clients() const { return server_->broadcast()->clients(); }
-  long long skipped() const { return server_->broadcast()->skipped(); }
 
   double rate() const override { return kRate; }
   bool watched() const override { return clients() > 0; }
