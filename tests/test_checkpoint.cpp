@@ -90,6 +90,21 @@ class Checkpoint : public ::testing::Test {
 };
 
 // Output at 25 frames/s: frames 5..8 (t = 0.2 ... 0.32) after resuming.
+// A world run again in memory (the tests' and an embedding program's way to go on) continues
+// from its own time: every step goes forward, and the run ends at the new end time.
+TEST(Run, GoesOnFromTheWorldsTimeWhenRunAgain) {
+  auto world = driver::build_world(testing::load_text_world(testing::tank_world({}, ""), "again"));
+  testing::run_in_memory(*world, 0.1, {});
+  double shortest = 1.0;
+  testing::run_in_memory(*world, 0.2, [&](const driver::World &, const sph::StepStats &s) {
+    shortest = std::min(shortest, s.dt);
+  });
+  std::printf("  second run: shortest step %.3g s, ends at t = %.6f s\n", shortest,
+              world->fluid.time());
+  EXPECT_GT(shortest, 0.0);
+  EXPECT_NEAR(world->fluid.time(), 0.2, 1e-9);
+}
+
 TEST_F(Checkpoint, ResumedRunWritesTheSameBytes) { expect_identical_resume(floating_box, 4); }
 
 // No moving link: no rigid state. Output at 100 frames/s: frames 17..32.

@@ -151,7 +151,11 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     frames->write(*snapshot_now(), totals.frames);
     totals.output_time += seconds_since(start);
   };
-  if (options.resume.empty()) {
+  if (options.resume.empty() && world.fluid.time() > 0.0) {
+    // A world run before, in memory, goes on from its time: the next frame is the first after
+    // it (counting from frame 0 would ask for a step back in time).
+    totals.frames = static_cast<int>(std::floor(world.fluid.time() * rate + 1e-9)) + 1;
+  } else if (options.resume.empty()) {
     write_frame();
     ++totals.frames;
   } else {
