@@ -47,6 +47,10 @@ void print_parameter_tables(std::ostream &out) {
   }
   fmt::print(out, "\n### `<fluid>` material\n\n");
   print_table(out, sph::kMaterialParameters);
+  fmt::print(out, "\n### `<air>`\n\nInside the plugin element, at most one; its presence turns "
+                  "the air drag on. Besides these, `<velocity>` (m/s, default `0 0 0`) is the "
+                  "wind.\n\n");
+  print_table(out, sph::kAirParameters);
 }
 
 }  // namespace hydrolink::app

@@ -34,18 +34,24 @@ double fluid_mass(const driver::World &w) {
 // A box dropped into the tank from above the water: walls and body push the fluid hard. For
 // every registered pressure solver, with every registered force on, in water and in two fluids
 // of different density and viscosity (whose pair forces must cancel too), and beside a paste
-// whose viscosity the implicit solve integrates: each stage's boundary reaction must balance
-// what it gave the fluid.
+// whose viscosity the implicit solve integrates, all in a wind: each stage's boundary reaction
+// must balance what it gave the fluid, and the air's push is StepStats::air_impulse.
 TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
+  const std::string wind = "<air><velocity>1 0.5 0</velocity></air>";
+  TankSpec water;
+  water.fluids = wind +
+                 "<fluid name=\"water\"><block><min>0 0 0</min><max>0.2 0.2 0.08</max></block>"
+                 "</fluid>";
   TankSpec two_fluids;
   two_fluids.fluids =
+      wind +
       "<fluid name=\"oil\"><density>800</density><viscosity>1e-4</viscosity>"
       "<block><min>0 0 0</min><max>0.2 0.1 0.08</max></block></fluid>"
       "<fluid name=\"water\"><block><min>0 0.1 0</min><max>0.2 0.2 0.08</max></block></fluid>";
   TankSpec paste = two_fluids;
   paste.fluids.replace(paste.fluids.find("1e-4"), 4, "0.05");  // implicit (Viscosity::make)
   const std::pair<const char *, TankSpec> tanks[] = {
-      {"water", {}}, {"oil beside water", two_fluids}, {"paste (implicit) beside water", paste}};
+      {"water", water}, {"oil beside water", two_fluids}, {"paste (implicit) beside water", paste}};
   for (const auto &[label, tank] : tanks) {
     for (const sph::PressureSolverEntry &solver : sph::pressure_solvers()) {
       scene::WorldConfig config = testing::load_text_world(
@@ -54,8 +60,8 @@ TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
           "newton");
       config.parameters.set("solver", std::string(solver.name));
       auto world = driver::build_world(config);
-      // A force added to the registry must be turned on here too (water's defaults turn on the
-      // ones there are).
+      // A force added to the registry must be turned on here too (water's defaults and the
+      // wind turn on the ones there are).
       ASSERT_EQ(world->fluid.forces().size(), sph::forces().size());
       const double mass = fluid_mass(*world);
       Eigen::Vector3d before = fluid_momentum(*world);
@@ -63,7 +69,7 @@ TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
       long steps = 0;
       testing::run_in_memory(*world, 0.4, [&](const driver::World &w, const sph::StepStats &s) {
         const Eigen::Vector3d after = fluid_momentum(w);
-        Eigen::Vector3d expected = mass * s.dt * w.config.gravity;
+        Eigen::Vector3d expected = mass * s.dt * w.config.gravity + s.air_impulse;
         double scale = expected.norm();
         for (const sph::BoundaryImpulse &j : w.fluid.boundary_impulses()) {
           expected -= j.linear;  // the owner's impulse, reversed

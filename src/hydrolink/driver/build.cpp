@@ -135,8 +135,14 @@ sph::Simulation make_simulation(const scene::WorldConfig &config, sph::FluidMode
 
 std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
-  for (const scene::FluidPhase &f : config.fluids)
-    model.viscosity.push_back(static_cast<float>(f.viscosity()));
+  for (const scene::FluidPhase &f : config.fluids) {
+    model.materials.push_back({static_cast<float>(f.density()), static_cast<float>(f.viscosity()),
+                               static_cast<float>(f.surface_tension())});
+  }
+  if (config.air.present)
+    model.air = {true, static_cast<float>(config.air.values.number(sph::kAirDensity)),
+                 static_cast<float>(config.air.values.number(sph::kAirViscosity)),
+                 config.air.velocity.cast<float>()};
   const double r = config.particle_radius();
   sph::FluidParticles particles = fill_fluids(config, model.kernel, r);
   const std::size_t removed_by_walls = remove_overlaps(particles, config.static_collisions, r);

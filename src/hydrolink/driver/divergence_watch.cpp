@@ -45,7 +45,7 @@ void DivergenceWatch::start_energy_window(const World &world) {
 
 void DivergenceWatch::check(const World &world, const sph::StepStats &stats) {
   check_walls(world);
-  check_energy(world, stats.dt);
+  check_energy(world, stats);
   check_time_step(world, stats);
 }
 
@@ -88,11 +88,11 @@ void DivergenceWatch::check_walls(const World &world) const {
                   c.location, r));
 }
 
-// Within each window: the kinetic energy may grow by what gravity, the bodies and the emitters
-// supplied (with a factor of two for the pressure solve's own error), by half of what it was at
+// Within each window: the kinetic energy may grow by what gravity, the bodies, the emitters and
+// the forces (StepStats::forces_work) supplied (with a factor of two for the pressure solve's own error), by half of what it was at
 // the window's start, and by the energy of the whole fluid falling one particle radius (the floor
 // below which motion is noise). Checked every step, so a violent blow-up stops at once.
-void DivergenceWatch::check_energy(const World &world, double dt) {
+void DivergenceWatch::check_energy(const World &world, const sph::StepStats &stats) {
   const sph::FluidParticles &p = world.fluid.particles();
   const Vec3 g = world.fluid.model().gravity.cast<double>();
   if (world.fluid.time() - window_start_ >= kEnergyWindow) start_energy_window(world);
@@ -103,7 +103,7 @@ void DivergenceWatch::check_energy(const World &world, double dt) {
                            kinetic_energy(p, i));
   });
   // What the emitters brought in at the exchange's start counts as supplied.
-  double supply = dt * sums[0] + world.flow.emitted_energy();
+  double supply = stats.dt * sums[0] + world.flow.emitted_energy() + stats.forces_work;
   // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
   const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
   for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {
@@ -120,7 +120,7 @@ void DivergenceWatch::check_energy(const World &world, double dt) {
     throw sph::DivergenceError(
         world.fluid.time(), "energy",
         fmt::format("the fluid's kinetic energy rose from {:.4g} J to {:.4g} J in {:.3g} s, while "
-                    "gravity and the moving bodies supplied at most {:.4g} J",
+                    "gravity, the moving bodies and the forces supplied at most {:.4g} J",
                     window_energy_, energy, world.fluid.time() - window_start_, window_supply_));
 }
 

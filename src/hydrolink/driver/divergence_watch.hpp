@@ -26,7 +26,7 @@ class DivergenceWatch {
 
  private:
   void check_walls(const World &world) const;
-  void check_energy(const World &world, double dt);
+  void check_energy(const World &world, const sph::StepStats &stats);
   void start_energy_window(const World &world);
   void check_time_step(const World &world, const sph::StepStats &stats);
 

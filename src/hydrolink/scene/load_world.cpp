@@ -542,6 +542,10 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
     }
     phase.name = *name;
     read_parameters(f, material, phase.material);
+    if (const auto sigma = f.child(sph::kSurfaceTension.name); sigma && !config.air.present)
+      config.warnings.push_back(sigma->where() +
+                                ": <surface_tension>: only the air drag reads it, and the world "
+                                "has no <air>; ignored");
     for (const auto &b : f.children("block")) phase.blocks.push_back(read_block(b));
     for (const auto &s : f.children("shape")) phase.shapes.push_back(read_fluid_shape(s));
     for (const auto &e : f.children("emitter"))
@@ -552,6 +556,18 @@ void read_fluids(const PluginElement &plugin, WorldConfig &config) {
     config.fluids.push_back(std::move(phase));
   }
   if (config.fluids.empty()) plugin.fail_missing("fluid");
+}
+
+void read_air(const PluginElement &air, AirConfig &out) {
+  const std::vector<Parameter> table(std::begin(sph::kAirParameters),
+                                     std::end(sph::kAirParameters));
+  std::vector<std::string_view> children = names_of(table);
+  children.push_back("velocity");
+  air.expect_attributes({});
+  air.expect_children(children);
+  out.present = true;
+  read_parameters(air, table, out.values);
+  out.velocity = read_velocity(air);
 }
 
 // "vtk", "bgeo" or both, separated by white space.
@@ -587,7 +603,7 @@ void warn_unused(const PluginElement &plugin, WorldConfig &config) {
 void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   const std::vector<Parameter> parameters = sph::plugin_parameters();
   std::vector<std::string_view> single = names_of(parameters);
-  single.insert(single.end(), {"end_time", "max_particles", "output", "transport"});
+  single.insert(single.end(), {"air", "end_time", "max_particles", "output", "transport"});
   const std::string_view repeatable[] = {"fluid"};
   plugin.expect_children(single, repeatable);
   config.plugin_location = plugin.where();
@@ -608,6 +624,7 @@ void read_plugin(const PluginElement &plugin, WorldConfig &config) {
     config.max_particles = e->to_int({1, kInf, false, false});
     config.max_particles_location = e->where();
   }
+  if (const auto air = plugin.child("air")) read_air(*air, config.air);
   read_fluids(plugin, config);
   if (const auto output = plugin.child("output")) {
     output->expect_attributes({});

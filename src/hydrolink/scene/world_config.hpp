@@ -183,6 +183,14 @@ struct FluidPhase {
 
   double density() const { return material.number(sph::kRestDensity); }           // kg/m^3
   double viscosity() const { return material.number(sph::kKinematicViscosity); }  // m^2/s
+  double surface_tension() const { return material.number(sph::kSurfaceTension); }  // N/m
+};
+
+// <air> of the plugin (sph/air.hpp): absent, no air drag.
+struct AirConfig {
+  bool present = false;
+  ParameterValues values;  // for sph::kAirParameters
+  Vec3 velocity = Vec3::Zero();  // <velocity>, the wind, m/s
 };
 
 struct OutputConfig {
@@ -210,6 +218,7 @@ struct WorldConfig {
   ParameterValues parameters;
   std::string plugin_location{};  // "FILE:LINE" of the plugin element, for error messages
   std::vector<FluidPhase> fluids;
+  AirConfig air;
   OutputConfig output;
   TransportConfig transport;
   std::vector<Collision> static_collisions;

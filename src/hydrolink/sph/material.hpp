@@ -10,6 +10,11 @@ inline constexpr Parameter kRestDensity{"density", "kg/m³", 1000, kPositive, "R
 inline constexpr Parameter kKinematicViscosity{
     "viscosity", "m²/s", 1e-6, kNonNegative,
     "Kinematic viscosity (water: 1e-6), applied by the viscosity force."};
-inline constexpr Parameter kMaterialParameters[] = {kRestDensity, kKinematicViscosity};
+inline constexpr Parameter kSurfaceTension{
+    "surface_tension", "N/m", 0, kNonNegative,
+    "Surface tension coefficient sigma (water: 0.0728). Read by the air drag, whose drops "
+    "deform under it (0: drops keep their round shape); no surface tension force is built yet."};
+inline constexpr Parameter kMaterialParameters[] = {kRestDensity, kKinematicViscosity,
+                                                    kSurfaceTension};
 
 }  // namespace hydrolink::sph

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hydrolink/parameter.hpp"
+#include "hydrolink/sph/air.hpp"
 #include "hydrolink/sph/kernel.hpp"
 #include "hydrolink/sph/types.hpp"
 
@@ -25,10 +26,16 @@ struct FluidModel {
   // Scale of the viscosity's wall term that makes walls no-slip (boundary/wall_friction.hpp);
   // set by driver::build_world from the boundary lattice, used with <wall_friction>no_slip.
   float no_slip_scale = 1.0f;
-  // Kinematic viscosity of each fluid, m^2/s (particles of phase k have viscosity[k]); known
-  // before any particle exists, as a fluid may start empty and enter through an emitter. Set by
+  // Each fluid's material (particles of phase k are of materials[k]); known before any particle
+  // exists, as a fluid may start empty and enter through an emitter. Set by
   // driver::build_world.
-  std::vector<float> viscosity;
+  struct Material {
+    float rest_density;     // kg/m^3
+    float viscosity;        // kinematic, m^2/s
+    float surface_tension;  // N/m
+  };
+  std::vector<Material> materials;
+  AirModel air;  // <air>; set by driver::build_world
 
   float diameter() const { return 2.0f * particle_radius; }
   float support() const { return 4.0f * particle_radius; }

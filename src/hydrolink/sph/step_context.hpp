@@ -36,6 +36,10 @@ struct StepStats {
   double divergence_error = 0.0;  // fraction, average, after the divergence solve
   int viscosity_iterations = 0;   // of the implicit viscosity solve
   bool viscosity_converged = true;
+  Vec3 air_impulse = Vec3::Zero();  // N s: the momentum the air drag gave the fluid
+  // J: the work of the forces that can feed the fluid's motion (a wind), for the divergence
+  // watch's energy budget.
+  double forces_work = 0.0;
 };
 
 struct StepContext {

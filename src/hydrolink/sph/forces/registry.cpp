@@ -1,4 +1,5 @@
 #include "hydrolink/sph/forces/force.hpp"
+#include "hydrolink/sph/forces/air_drag.hpp"
 #include "hydrolink/sph/forces/viscosity.hpp"
 #include "hydrolink/sph/forces/xsph.hpp"
 
@@ -11,7 +12,7 @@ constexpr ForceEntry entry() {
 }
 
 // Accelerations first, velocity filters after them.
-constexpr ForceEntry kForces[] = {entry<Viscosity>(), entry<Xsph>()};
+constexpr ForceEntry kForces[] = {entry<Viscosity>(), entry<AirDrag>(), entry<Xsph>()};
 
 }  // namespace
 

@@ -24,10 +24,9 @@ std::vector<std::string_view> viscosity_method_names() { return {"auto", "explic
 std::vector<std::string_view> wall_friction_names() { return {"plain", "no_slip"}; }
 
 std::unique_ptr<Force> Viscosity::make(const FluidModel &model) {
-  const std::vector<float> &fluids = model.viscosity;
-  if (std::all_of(fluids.begin(), fluids.end(), [](float nu) { return nu == 0.0f; }))
-    return nullptr;
-  const float nu = *std::max_element(fluids.begin(), fluids.end());
+  float nu = 0.0f;
+  for (const FluidModel::Material &m : model.materials) nu = std::max(nu, m.viscosity);
+  if (nu == 0.0f) return nullptr;
   const float dt = largest_time_step(model);
   const float number = nu * dt / (model.diameter() * model.diameter());
   const std::string method = model.parameters.choice(kMethod);
