@@ -89,9 +89,10 @@ void DivergenceWatch::check_walls(const World &world) const {
 }
 
 // Within each window: the kinetic energy may grow by what gravity, the bodies, the emitters and
-// the forces (StepStats::forces_work) supplied (with a factor of two for the pressure solve's own error), by half of what it was at
-// the window's start, and by the energy of the whole fluid falling one particle radius (the floor
-// below which motion is noise). Checked every step, so a violent blow-up stops at once.
+// the forces (StepStats::forces_work) supplied (with a factor of two for the pressure solve's
+// own error), by half of what it was at the window's start, and by the energy of the whole fluid
+// falling one particle radius (the floor below which motion is noise). Checked every step, so a
+// violent blow-up stops at once.
 void DivergenceWatch::check_energy(const World &world, const sph::StepStats &stats) {
   const sph::FluidParticles &p = world.fluid.particles();
   const Vec3 g = world.fluid.model().gravity.cast<double>();

@@ -55,8 +55,7 @@ AirDrag::AirDrag(const FluidModel &model)
 std::string AirDrag::describe() const {
   return fmt::format(
       "air {:.3g} kg/m^3, nu {:.3g} m^2/s, wind ({:.3g}, {:.3g}, {:.3g}) m/s; a particle with "
-      "{:.0f} "
-      "or more neighbours is fully occluded",
+      "{:.0f} or more neighbours is fully occluded",
       air_.density, air_.viscosity, air_.velocity.x(), air_.velocity.y(), air_.velocity.z(),
       2.0f / 3.0f * full_neighbours_);
 }
