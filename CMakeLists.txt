@@ -89,6 +89,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/forces/implicit_viscosity.cpp
   src/hydrolink/sph/forces/viscosity.cpp
   src/hydrolink/sph/forces/air_drag.cpp
+  src/hydrolink/sph/forces/vorticity.cpp
   src/hydrolink/sph/forces/xsph.cpp
   src/hydrolink/sph/solvers/registry.cpp
   src/hydrolink/sph/solvers/pressure_solver.cpp

@@ -89,7 +89,6 @@ class Checkpoint : public ::testing::Test {
   fs::path dir_;
 };
 
-// Output at 25 frames/s: frames 5..8 (t = 0.2 ... 0.32) after resuming.
 // A world run again in memory (the tests' and an embedding program's way to go on) continues
 // from its own time: every step goes forward, and the run ends at the new end time.
 TEST(Run, GoesOnFromTheWorldsTimeWhenRunAgain) {
@@ -105,6 +104,7 @@ TEST(Run, GoesOnFromTheWorldsTimeWhenRunAgain) {
   EXPECT_NEAR(world->fluid.time(), 0.2, 1e-9);
 }
 
+// Output at 25 frames/s: frames 5..8 (t = 0.2 ... 0.32) after resuming.
 TEST_F(Checkpoint, ResumedRunWritesTheSameBytes) { expect_identical_resume(floating_box, 4); }
 
 // No moving link: no rigid state. Output at 100 frames/s: frames 17..32.
@@ -124,12 +124,14 @@ TEST_F(Checkpoint, ResumedControlledChainWritesTheSameBytes) {
 }
 
 // Particles entering (a jet from above) and leaving (a drain in a corner of the floor) on both
-// sides of the checkpoint: the layers out, the next id and the counts are in it.
+// sides of the checkpoint: the layers out, the next id and the counts are in it, and so is the
+// state a stage carries for each particle (the vorticity's angular velocities).
 TEST_F(Checkpoint, ResumedRunWithAnEmitterAndASinkWritesTheSameBytes) {
   testing::TankSpec t;
   t.side = 0.1;
   t.fluids =
-      "<fluid name=\"water\"><block><min>0 0 0</min><max>0.1 0.1 0.03</max></block>"
+      "<fluid name=\"water\"><vorticity>1e-4</vorticity>"
+      "<block><min>0 0 0</min><max>0.1 0.1 0.03</max></block>"
       "<emitter><pose>0.05 0.05 0.15 3.14159265 0 0</pose><size>0.03</size><speed>0.5</speed>"
       "</emitter><sink><pose>0.015 0.015 0.015 0 0 0</pose><size>0.03 0.03 0.03</size></sink>"
       "</fluid><output><rate>25</rate></output>";

@@ -137,7 +137,8 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
   for (const scene::FluidPhase &f : config.fluids) {
     model.materials.push_back({static_cast<float>(f.density()), static_cast<float>(f.viscosity()),
-                               static_cast<float>(f.surface_tension())});
+                               static_cast<float>(f.surface_tension()),
+                               static_cast<float>(f.vorticity())});
   }
   if (config.air.present)
     model.air = {true, static_cast<float>(config.air.values.number(sph::kAirDensity)),

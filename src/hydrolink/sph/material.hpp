@@ -14,7 +14,12 @@ inline constexpr Parameter kSurfaceTension{
     "surface_tension", "N/m", 0, kNonNegative,
     "Surface tension coefficient sigma (water: 0.0728). Read by the air drag, whose drops "
     "deform under it (0: drops keep their round shape); no surface tension force is built yet."};
+inline constexpr Parameter kVorticity{
+    "vorticity", "m²/s", 0, kNonNegative,
+    "Vortex viscosity nu_t of the micropolar vorticity (forces/vorticity.hpp, Bender et al. "
+    "2017): rotation the coarse fluid loses is kept and handed back. 0: off; it stays stable "
+    "below twice the fluid's effective viscosity (docs/validation.md, \"Vorticity\")."};
 inline constexpr Parameter kMaterialParameters[] = {kRestDensity, kKinematicViscosity,
-                                                    kSurfaceTension};
+                                                    kSurfaceTension, kVorticity};
 
 }  // namespace hydrolink::sph

@@ -33,6 +33,7 @@ struct FluidModel {
     float rest_density;     // kg/m^3
     float viscosity;        // kinematic, m^2/s
     float surface_tension;  // N/m
+    float vorticity;        // vortex viscosity nu_t, m^2/s
   };
   std::vector<Material> materials;
   AirModel air;  // <air>; set by driver::build_world

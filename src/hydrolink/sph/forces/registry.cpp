@@ -1,6 +1,7 @@
 #include "hydrolink/sph/forces/force.hpp"
 #include "hydrolink/sph/forces/air_drag.hpp"
 #include "hydrolink/sph/forces/viscosity.hpp"
+#include "hydrolink/sph/forces/vorticity.hpp"
 #include "hydrolink/sph/forces/xsph.hpp"
 
 namespace hydrolink::sph {
@@ -12,7 +13,8 @@ constexpr ForceEntry entry() {
 }
 
 // Accelerations first, velocity filters after them.
-constexpr ForceEntry kForces[] = {entry<Viscosity>(), entry<AirDrag>(), entry<Xsph>()};
+constexpr ForceEntry kForces[] = {entry<Viscosity>(), entry<Vorticity>(), entry<AirDrag>(),
+                                   entry<Xsph>()};
 
 }  // namespace
 
