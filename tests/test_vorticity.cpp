@@ -1,11 +1,11 @@
 // The micropolar vorticity (sph/forces/vorticity.hpp): in rigid rotation the particles' angular
 // velocity relaxes to the rotation's rate, with no net force on the fluid (the symmetric curl
 // keeps the pair forces equal and opposite), a spinning tank keeps its mechanical energy bounded
-// by what it started with, and a vortex viscosity too strong for the fluid stops the run.
+// by what it started with, and a vortex viscosity too strong for the fluid is capped so that a
+// dam break holds together.
 #include "body_worlds.hpp"
 #include "hydrolink/sph/forces/vorticity.hpp"
 #include "hydrolink/sph/material.hpp"
-#include "hydrolink/sph/time_step.hpp"
 
 #include <gtest/gtest.h>
 
@@ -138,21 +138,39 @@ TEST(Vorticity, SpinningTankKeepsItsEnergyBounded) {
   EXPECT_LT(off.worst_gain, 0.01 * off.initial_kinetic);
 }
 
-// Above twice the fluid's effective viscosity the model feeds the flow faster than the fluid
-// dissipates it: at r = 2.3 mm, nu_t = 1e-3 m^2/s throws the Martin & Moyce dam break's front
-// far ahead within 0.15 s. The divergence watch's energy check stops it (the stage's work is no
-// supply), as it must stop every blow-up.
-TEST(Vorticity, TooStrongFeedsTheFlowAndTheRunStops) {
+// A vortex viscosity far above what the fluid dissipates feeds the flow until it blows up: the
+// Martin & Moyce dam break at r = 2.3 mm diverged at nu_t = 1e-3 m^2/s before the cap, its kinetic
+// energy rising by 0.08 J, two thirds of the column's potential energy, in 0.03 s. Capped at the
+// fluid's viscosity plus XSPH's, nu_t = 1e-2 runs it to its end. The model still feeds vortical
+// motion (that is its purpose; without the stage the mechanical energy never rises above its
+// start): the gain stays below 5 % of the column's potential energy, the front's share of a
+// dam break that holds together rather than a blow-up's.
+TEST(Vorticity, TooStrongIsCappedAndTheDamBreakHoldsTogether) {
   scene::WorldConfig config = testing::test_world("martin_moyce.sdf");
-  config.fluids.at(0).material.set(sph::kVorticity.name, 1e-3);
+  config.fluids.at(0).material.set(sph::kVorticity.name, 1e-2);
   auto world = driver::build_world(config);
-  try {
-    testing::run_in_memory(*world, 0.18, [](const driver::World &, const sph::StepStats &) {});
-    ADD_FAILURE() << "the run did not stop";
-  } catch (const sph::DivergenceError &e) {
-    std::printf("  stopped at t = %.4f s by the %s check: %s\n", e.time, e.check.c_str(), e.what());
-    EXPECT_EQ(e.check, "energy");
-  }
+  const auto mechanical = [](const driver::World &w, double &potential) {
+    const auto &p = w.fluid.particles();
+    double kinetic = 0.0;
+    potential = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      kinetic += 0.5 * p.mass[i] * p.v[i].squaredNorm();
+      potential -= p.mass[i] * w.config.gravity.dot(p.x[i].cast<double>());
+    }
+    return kinetic + potential;
+  };
+  double potential = 0.0;
+  const double start = mechanical(*world, potential), column = potential;
+  double gain = -1e9;
+  testing::run_in_memory(*world, 0.18, [&](const driver::World &w, const sph::StepStats &) {
+    gain = std::max(gain, mechanical(w, potential) - start);
+  });
+  std::printf(
+      "  %s; ran to t = %.3f s, mechanical energy at most %+.3g J from its start (the "
+      "column's potential energy %.4g J)\n",
+      vorticity_stage(*world).describe().c_str(), world->fluid.time(), gain, column);
+  EXPECT_NEAR(world->fluid.time(), 0.18, 1e-9);
+  EXPECT_LT(gain, 0.05 * column);
 }
 
 }  // namespace

@@ -81,14 +81,18 @@ class WendlandKernel {
 // Sum of W over a cubic lattice of the given spacing, seen from one of its points: what the
 // density estimate counts per unit mass in a fluid at rest on that lattice. 1 / spacing^3 would
 // be exact; the cubic spline at support 2 spacings is within 0.01 %, Wendland C2 3.4 % above.
+// With `power` p, the sum of W |x|^p (p = 2: the kernel's second moment, for smoothing's
+// numerical viscosity).
 template <class Kernel>
-double lattice_sum(const Kernel &kernel, double spacing) {
+double lattice_sum(const Kernel &kernel, double spacing, int power = 0) {
   const int n = static_cast<int>(std::ceil(kernel.support() / spacing));
   double sum = 0.0;
   for (int i = -n; i <= n; ++i)
     for (int j = -n; j <= n; ++j)
-      for (int k = -n; k <= n; ++k)
-        sum += kernel.value(static_cast<float>(spacing * std::sqrt(double(i * i + j * j + k * k))));
+      for (int k = -n; k <= n; ++k) {
+        const double r = spacing * std::sqrt(double(i * i + j * j + k * k));
+        sum += kernel.value(static_cast<float>(r)) * std::pow(r, power);
+      }
   return sum;
 }
 
@@ -99,8 +103,8 @@ inline float support(const AnyKernel &kernel) {
   return std::visit([](const auto &k) { return k.support(); }, kernel);
 }
 
-inline double lattice_sum(const AnyKernel &kernel, double spacing) {
-  return std::visit([&](const auto &k) { return lattice_sum(k, spacing); }, kernel);
+inline double lattice_sum(const AnyKernel &kernel, double spacing, int power = 0) {
+  return std::visit([&](const auto &k) { return lattice_sum(k, spacing, power); }, kernel);
 }
 
 }  // namespace hydrolink::sph

@@ -17,8 +17,9 @@ inline constexpr Parameter kSurfaceTension{
 inline constexpr Parameter kVorticity{
     "vorticity", "m²/s", 0, kNonNegative,
     "Vortex viscosity nu_t of the micropolar vorticity (forces/vorticity.hpp, Bender et al. "
-    "2017): rotation the coarse fluid loses is kept and handed back. 0: off; it stays stable "
-    "below twice the fluid's effective viscosity (docs/validation.md, \"Vorticity\")."};
+    "2017): rotation the coarse fluid loses is kept and handed back. 0: off. Capped each step at "
+    "the fluid's viscosity plus XSPH's, above which it would feed the flow (`info` shows the "
+    "cap)."};
 inline constexpr Parameter kMaterialParameters[] = {kRestDensity, kKinematicViscosity,
                                                     kSurfaceTension, kVorticity};
 

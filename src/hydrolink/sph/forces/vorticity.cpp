@@ -1,4 +1,5 @@
 #include "hydrolink/sph/forces/vorticity.hpp"
+#include "hydrolink/sph/forces/xsph.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -15,16 +16,33 @@ std::unique_ptr<Force> Vorticity::make(const FluidModel &model) {
 Vorticity::Vorticity(const FluidModel &model)
     : Force(3),
       inertia_(static_cast<float>(model.parameters.number(kInertia)) * model.diameter() *
-               model.diameter()) {
-  for (const FluidModel::Material &m : model.materials) coefficient_.push_back(m.vorticity);
+               model.diameter()),
+      smoothing_(static_cast<float>(model.parameters.number(Xsph::kCoefficient) *
+                                    lattice_sum(model.kernel, model.diameter(), 2) /
+                                    lattice_sum(model.kernel, model.diameter()) / 6.0)),
+      largest_step_(model.max_time_step) {
+  for (const FluidModel::Material &m : model.materials) {
+    requested_.push_back(m.vorticity);
+    viscosity_.push_back(m.viscosity);
+  }
+  coefficient_ = requested_;
 }
 
 std::string Vorticity::describe() const {
-  const float nu_t = *std::max_element(coefficient_.begin(), coefficient_.end());
-  return fmt::format(
-      "microinertia {:.3g} m^2; omega relaxes to half the vorticity at {:.3g} 1/s (largest "
-      "nu_t {:.3g} m^2/s)",
-      inertia_, 2.0f * nu_t / inertia_, nu_t);
+  std::string out = fmt::format("microinertia {:.3g} m^2;", inertia_);
+  for (std::size_t k = 0; k < requested_.size(); ++k) {
+    if (requested_[k] == 0.0f) continue;
+    out += fmt::format(
+        " fluid {}: nu_t {:.3g} m^2/s, capped at {:.3g} m^2/s at the largest "
+        "step, omega relaxing at {:.3g} 1/s;",
+        k, requested_[k], cap(k, largest_step_), 2.0f * requested_[k] / inertia_);
+  }
+  out.pop_back();
+  return out;
+}
+
+float Vorticity::cap(std::size_t fluid, float dt) const {
+  return viscosity_[fluid] + smoothing_ / dt;
 }
 
 Vec3f Vorticity::omega(std::size_t i) const {
@@ -43,6 +61,9 @@ Vec3f Vorticity::wall_acceleration(const StepContext &ctx, std::size_t i,
 void Vorticity::apply(StepContext &ctx) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
+  const float dt = ctx.previous_dt > 0.0f ? ctx.previous_dt : largest_step_;
+  for (std::size_t k = 0; k < requested_.size(); ++k)
+    coefficient_[k] = std::min(requested_[k], cap(k, dt));
   seen_omega_.resize(n);
   for (std::int64_t i = 0; i < n; ++i) seen_omega_[i] = omega(i);
 #pragma omp parallel for schedule(static)

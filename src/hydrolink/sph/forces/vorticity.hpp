@@ -6,10 +6,14 @@
 // with the microinertia Theta = <vorticity_inertia> (2r)^2. Rotation the coarse fluid would
 // smooth away is stored in omega and handed back to the flow, which is how the model counters
 // SPH's numerical dissipation. As in the authors' implementation (SPlisHSPlasH) the model adds
-// no nu_t Laplacian of v, so it can feed vortical motion: with kinematic viscosity nu it stays
-// dissipative while nu_t < 2 nu, counting SPH's numerical viscosity in nu. Its work is not in the
-// divergence watch's energy budget (StepStats::forces_work): a nu_t that feeds the flow faster
-// than the fluid dissipates is a blow-up and stops the run (docs/validation.md, "Vorticity").
+// no nu_t Laplacian of v, so it feeds vortical motion: with an effective viscosity nu_e it stays
+// dissipative only while nu_t < 2 nu_e (a continuum bound). So each step nu_t is capped at
+// nu + nu_x, with nu the fluid's <viscosity> and nu_x = c <|x|^2>_W / (6 dt) the viscosity of
+// XSPH's smoothing (c = <xsph>, <|x|^2>_W the kernel's second moment on the rest lattice, dt the
+// last step's): half the continuum bound, because XSPH damps the shortest waves less than nu_x
+// says (by 1.5 at the lattice spacing), and the Martin & Moyce dam break diverges at the full
+// bound (docs/validation.md, "Vorticity"). Its work is not in the divergence watch's energy
+// budget (StepStats::forces_work).
 //
 // Discretisation, with m_j grad W_ij = g_ij x_ij (neighbors.hpp):
 //   a_i += nu_t,ij sum_j m_j / rho_ij grad W_ij x (omega_i + omega_j)
@@ -59,8 +63,15 @@ class Vorticity final : public Force {
  private:
   Vec3f wall_acceleration(const StepContext &ctx, std::size_t i, const BoundaryPair &q) const;
 
-  std::vector<float> coefficient_;  // nu_t per fluid, m^2/s
+  // The most nu_t fluid `fluid` may have at steps of dt (m^2/s).
+  float cap(std::size_t fluid, float dt) const;
+
+  std::vector<float> requested_;    // nu_t per fluid, m^2/s, as the world gives it
+  std::vector<float> viscosity_;    // nu per fluid, m^2/s
+  std::vector<float> coefficient_;  // nu_t per fluid this step, within the cap
   float inertia_;                   // Theta, m^2
+  float smoothing_;                 // c <|x|^2>_W / 6, m^2: XSPH's viscosity times dt
+  float largest_step_;              // max_time_step, s
   std::vector<Vec3f> seen_omega_;   // what apply() used, for the wall reaction
 };
 
