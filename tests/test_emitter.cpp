@@ -1,7 +1,8 @@
 // Emitters and sinks: the mass an emitter puts out, and the mass that crosses a plane downstream,
 // against rho A v t, from a fixed nozzle and from one a joint carries sideways; a sink that
 // takes the jet; the jet's push on a free nozzle; ids that stay unique while particles enter and
-// leave.
+// leave; the escape floor, which takes the water that runs off a table once it has fallen below
+// everything, and exists only where the world has a bottom.
 #include "body_worlds.hpp"
 
 #include "hydrolink/sph/emitter.hpp"
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <map>
 #include <set>
 
 namespace hydrolink {
@@ -244,6 +246,86 @@ TEST(Emitter, IdsStayUniqueWhileParticlesEnterAndLeave) {
   EXPECT_EQ(ids.size(), p.size());
   EXPECT_LT(*ids.rbegin(), world->fluid.clock().next_id);
   EXPECT_EQ(world->fluid.clock().next_id, static_cast<std::int64_t>(flow.emitted));
+}
+
+// A block of water on a bare table, 0.1 m square and 2 cm thick (top face at z = 0), with
+// `gravity` and `extra` static models.
+std::string table_world(const std::string &gravity, const std::string &extra = "") {
+  return fmt::format(R"(<?xml version="1.0"?>
+<sdf version="1.9">
+  <world name="table">
+    <gravity>{}</gravity>
+    <model name="table"><static>true</static><link name="top">
+      <collision name="top"><pose>0 0 -0.01 0 0 0</pose>
+        <geometry><box><size>0.1 0.1 0.02</size></box></geometry></collision></link></model>
+{}    <plugin filename="hydrolink" name="hydrolink::Fluid">
+      <particle_radius>0.005</particle_radius>
+      <fluid name="water"><block><min>-0.03 -0.03 0</min><max>0.03 0.03 0.03</max></block></fluid>
+    </plugin>
+  </world>
+</sdf>
+)",
+                     gravity, extra);
+}
+
+// The water spreads off the table's edges and falls; each particle is removed at the first step
+// that starts with it below the floor (one kernel support under the table's lowest boundary
+// particle), none earlier, and every one is counted.
+TEST(EscapeFloor, WaterRunningOffATableIsRemovedOnceBelowEverything) {
+  auto world = driver::build_world(testing::load_text_world(table_world("0 0 -9.81"), "table"));
+  const auto &floor = world->flow.escape_floor();
+  ASSERT_TRUE(floor.has_value());
+  double lowest = 1e9;
+  for (const Vec3f &x : world->boundary.view().x) lowest = std::min(lowest, double(x.z()));
+  EXPECT_NEAR(floor->height, lowest - 4 * 0.005, 1e-6);
+  const std::size_t start = world->fluid.particles().size();
+  std::map<std::int32_t, double> height;  // id -> z after the last step
+  std::size_t wrongly_removed = 0, removed = 0;
+  testing::run_in_memory(*world, 0.4, [&](const driver::World &w, const sph::StepStats &) {
+    const auto &p = w.fluid.particles();
+    std::set<std::int32_t> present(p.id.begin(), p.id.end());
+    for (const auto &[id, z] : height)
+      if (!present.count(id)) {
+        ++removed;
+        if (z >= floor->height) ++wrongly_removed;
+      }
+    height.clear();
+    for (std::size_t i = 0; i < p.size(); ++i) height[p.id[i]] = p.x[i].z();
+  });
+  const auto &flow = world->flow.state();
+  std::printf("  %zu of %zu particles fell below the floor at z = %.4f m and were removed, the "
+              "first at t = %.3f s\n",
+              removed, start, floor->height, flow.first_escape_time);
+  EXPECT_GT(removed, start / 10);
+  EXPECT_EQ(wrongly_removed, 0u);
+  EXPECT_EQ(flow.escaped, removed);
+  EXPECT_EQ(flow.removed, removed);
+  EXPECT_EQ(world->fluid.particles().size(), start - removed);
+  EXPECT_LT(flow.first_escape.z(), floor->height);
+}
+
+TEST(EscapeFloor, NoneWhereTheWorldHasNoBottom) {
+  const auto floor_of = [](const std::string &text, const char *name) {
+    return driver::build_world(testing::load_text_world(text, name))->flow.escape_floor();
+  };
+  EXPECT_FALSE(floor_of(table_world("0 0 0"), "table_zero_g"));
+  // A plane facing up is a bottom; one tilted is not.
+  const auto plane = [](const char *normal) {
+    return fmt::format(R"(    <model name="ground"><static>true</static><link name="l">
+      <collision name="plane"><pose>0 0 -0.5 0 0 0</pose><geometry><plane><normal>{}</normal>
+        <size>10 10</size></plane></geometry></collision></link></model>
+)",
+                       normal);
+  };
+  const auto flat = floor_of(table_world("0 0 -9.81", plane("0 0 1")), "table_ground");
+  ASSERT_TRUE(flat);
+  EXPECT_LT(flat->height, -0.5);
+  EXPECT_FALSE(floor_of(table_world("0 0 -9.81", plane("0 0.6 0.8")), "table_tilted"));
+  // Gravity along +x: "down" is +x, and the floor lies beyond the table's far edge.
+  const auto sideways = floor_of(table_world("9.81 0 0"), "table_sideways");
+  ASSERT_TRUE(sideways);
+  EXPECT_NEAR(sideways->up.x(), -1.0, 1e-12);
+  EXPECT_LT(sideways->height, -0.05);
 }
 
 }  // namespace

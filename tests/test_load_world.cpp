@@ -702,7 +702,7 @@ TEST(BadWorlds, EachFailsNamingItsElement) {
       }
     }
   }
-  EXPECT_EQ(count, 42);
+  EXPECT_EQ(count, 43);
   // And the list covers the folder.
   int files = 0;
   for (const auto &f : fs::directory_iterator(dir)) files += f.path().extension() == ".sdf";

@@ -6,8 +6,11 @@
 namespace hydrolink::coupling {
 
 EmittersAndSinks::EmittersAndSinks(std::vector<Emitter> emitters, std::vector<sph::SinkModel> sinks,
-                                   std::size_t max_particles)
-    : emitters_(std::move(emitters)), sinks_(std::move(sinks)), max_particles_(max_particles) {
+                                   std::optional<sph::EscapeFloor> floor, std::size_t max_particles)
+    : emitters_(std::move(emitters)),
+      sinks_(std::move(sinks)),
+      floor_(floor),
+      max_particles_(max_particles) {
   state_.layers.assign(emitters_.size(), 0);
 }
 
@@ -19,21 +22,27 @@ void EmittersAndSinks::restore(State state) {
   state_ = std::move(state);
 }
 
-std::size_t EmittersAndSinks::remove_sunk(sph::Simulation &fluid) const {
-  if (sinks_.empty()) return 0;
+void EmittersAndSinks::remove_outflow(sph::Simulation &fluid) {
+  if (sinks_.empty() && !floor_) return;
   const sph::FluidParticles &p = fluid.particles();
   std::vector<bool> remove(p.size(), false);
   bool any = false;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (const sph::SinkModel &s : sinks_)
-      if (s.takes(p.x[i], p.phase[i])) {
-        remove[i] = any = true;
-        break;
-      }
-  if (!any) return 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool sunk = std::any_of(sinks_.begin(), sinks_.end(), [&](const sph::SinkModel &s) {
+      return s.takes(p.x[i], p.phase[i]);
+    });
+    const bool escaped = !sunk && floor_ && floor_->below(p.x[i]);
+    if (escaped && state_.escaped++ == 0) {
+      state_.first_escape_time = fluid.time();
+      state_.first_escape = p.x[i].cast<double>();
+    }
+    remove[i] = sunk || escaped;
+    any = any || remove[i];
+  }
+  if (!any) return;
   const std::size_t before = p.size();
   fluid.remove_particles(remove);
-  return before - fluid.particles().size();
+  state_.removed += before - fluid.particles().size();
 }
 
 sph::EmitterMotion EmittersAndSinks::motion_of(const Emitter &e,
@@ -85,7 +94,7 @@ void EmittersAndSinks::apply(sph::Simulation &fluid, std::span<const rigid::Link
   emitted_energy_ = 0.0;
   reactions_.assign(links.size(), {});
   if (empty()) return;
-  state_.removed += remove_sunk(fluid);
+  remove_outflow(fluid);
   const double time = fluid.time();
   std::vector<sph::EmitterMotion> motions;
   for (const Emitter &e : emitters_) motions.push_back(motion_of(e, links));

@@ -1,5 +1,5 @@
 // The fluid's inflow and outflow, applied at the start of each exchange: the sinks take the
-// particles inside them, each emitter drives the layers still in its nozzle and adds the layers
+// particles inside them and the escape floor those that fell out of the world, each emitter drives the layers still in its nozzle and adds the layers
 // due by now (sph/emitter.hpp), from where its link is and moving with it. What it carries from
 // one exchange to the next (layers out and driven, particles emitted and removed) goes into
 // checkpoints.
@@ -17,6 +17,8 @@
 #include "hydrolink/sph/sink.hpp"
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -41,17 +43,22 @@ class EmittersAndSinks {
     std::uint64_t emitted = 0, removed = 0;
     // Layers not emitted because the fluid held max_particles already.
     std::uint64_t dropped_layers = 0;
+    // Of `removed`, those below the escape floor; when and where the first one was.
+    std::uint64_t escaped = 0;
+    double first_escape_time = std::numeric_limits<double>::quiet_NaN();
+    Vec3 first_escape = Vec3::Zero();
   };
 
   EmittersAndSinks() = default;
   EmittersAndSinks(std::vector<Emitter> emitters, std::vector<sph::SinkModel> sinks,
-                   std::size_t max_particles);
+                   std::optional<sph::EscapeFloor> floor, std::size_t max_particles);
 
   // At fluid.time(), with the links as they stand at the start of the exchange.
   void apply(sph::Simulation &fluid, std::span<const rigid::LinkState> links);
 
-  bool empty() const { return emitters_.empty() && sinks_.empty(); }
+  bool empty() const { return emitters_.empty() && sinks_.empty() && !floor_; }
   const std::vector<Emitter> &emitters() const { return emitters_; }
+  const std::optional<sph::EscapeFloor> &escape_floor() const { return floor_; }
   const State &state() const { return state_; }
   // Throws std::invalid_argument for a state of another number of emitters.
   void restore(State state);
@@ -62,8 +69,8 @@ class EmittersAndSinks {
   const std::vector<sph::BoundaryImpulse> &reactions() const { return reactions_; }
 
  private:
-  // The particles it removed.
-  std::size_t remove_sunk(sph::Simulation &fluid) const;
+  // Removes the particles in a sink or below the floor, counting them in state_.
+  void remove_outflow(sph::Simulation &fluid);
   // Puts the driven layers back on their paths; returns the work that took, J.
   double drive(sph::Simulation &fluid, double time, std::span<const sph::EmitterMotion> motions);
   sph::EmitterMotion motion_of(const Emitter &e, std::span<const rigid::LinkState> links) const;
@@ -72,6 +79,7 @@ class EmittersAndSinks {
 
   std::vector<Emitter> emitters_;
   std::vector<sph::SinkModel> sinks_;
+  std::optional<sph::EscapeFloor> floor_;
   std::size_t max_particles_ = 0;
   State state_;
   double emitted_energy_ = 0.0;

@@ -10,8 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <limits>
+#include <numeric>
+#include <optional>
 
 namespace hydrolink::driver {
 namespace {
@@ -82,9 +83,37 @@ std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Col
   return count;
 }
 
-// Each fluid's emitters, on the lattice its blocks are filled on, and its sinks.
+// The escape floor escape_depth below the lowest of the static walls' and the links' boundary
+// particles, the fluid and the emitters' openings at the start. None without gravity, without
+// static walls, or with a static plane that does not face up: then the world has no bottom.
+std::optional<sph::EscapeFloor> escape_floor(const scene::WorldConfig &config,
+                                             const sph::BoundaryView &boundary,
+                                             std::span<const Vec3f> fluid, double radius) {
+  if (config.gravity.norm() == 0.0 || config.static_collisions.empty()) return std::nullopt;
+  const Vec3 up = -config.gravity.normalized();
+  double lowest = std::numeric_limits<double>::infinity();
+  const auto lower = [&](const Vec3 &x) { lowest = std::min(lowest, up.dot(x)); };
+  // Planes are sampled only where the fluid comes near, so they count by their own height.
+  for (const scene::Collision &c : config.static_collisions)
+    if (const auto *plane = std::get_if<scene::Plane>(&c.shape)) {
+      if ((c.pose.linear() * plane->normal).dot(up) < 1.0 - 1e-9) return std::nullopt;
+      lower(c.pose.translation());
+    }
+  for (const Vec3f &x : boundary.x) lower(x.cast<double>());
+  for (const Vec3f &x : fluid) lower(x.cast<double>());
+  for (const scene::FluidPhase &f : config.fluids)
+    for (const scene::Emitter &e : f.emitters)
+      lower(e.link_index < 0 ? e.pose.translation()
+                             : (config.links[e.link_index].pose * e.pose).translation());
+  const double depth = config.escape_depth > 0.0 ? config.escape_depth : 4.0 * radius;
+  return sph::EscapeFloor{up, lowest - depth};
+}
+
+// Each fluid's emitters, on the lattice its blocks are filled on, its sinks and the escape
+// floor.
 coupling::EmittersAndSinks make_flow(const scene::WorldConfig &config,
-                                     const sph::AnyKernel &kernel, double radius) {
+                                     const sph::AnyKernel &kernel, double radius,
+                                     std::optional<sph::EscapeFloor> floor) {
   std::vector<coupling::EmittersAndSinks::Emitter> emitters;
   std::vector<sph::SinkModel> sinks;
   for (std::size_t phase = 0; phase < config.fluids.size(); ++phase) {
@@ -106,7 +135,8 @@ coupling::EmittersAndSinks make_flow(const scene::WorldConfig &config,
     for (const scene::Sink &s : fluid.sinks)
       sinks.push_back({s.pose.inverse(), 0.5 * s.size, static_cast<std::uint8_t>(phase)});
   }
-  return {std::move(emitters), std::move(sinks), static_cast<std::size_t>(config.max_particles)};
+  return {std::move(emitters), std::move(sinks), floor,
+          static_cast<std::size_t>(config.max_particles)};
 }
 
 // The links' collisions at their initial poses, in world coordinates.
@@ -172,7 +202,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
       std::unique_ptr<World>(new World{config,
                                        std::move(boundary),
                                        make_simulation(config, std::move(model), std::move(particles)),
-                                       make_flow(config, model_kernel, r),
+                                       {},
                                        std::move(rigid),
                                        std::move(controllers),
                                        {},
@@ -184,6 +214,9 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
     world->rigid->read_joints(world->exchange.joints);
   }
   world->boundary.update(world->exchange.links, world->fluid.particles().x);
+  world->flow = make_flow(
+      config, model_kernel, r,
+      escape_floor(config, world->boundary.view(), world->fluid.particles().x, r));
   return world;
 }
 

@@ -27,7 +27,7 @@ struct Section {
   char tag[5];
   std::uint32_t version;
 };
-constexpr Section kClock{"CLCK", 2}, kParticles{"PART", 2}, kStages{"STGE", 1}, kFlow{"FLOW", 1},
+constexpr Section kClock{"CLCK", 2}, kParticles{"PART", 2}, kStages{"STGE", 1}, kFlow{"FLOW", 2},
     kWalls{"WALL", 1}, kRigid{"RIGD", 2}, kRunPosition{"RUNP", 1};
 
 std::string read_file(const std::filesystem::path &file) {
@@ -172,6 +172,8 @@ std::string checkpoint_bytes(const World &world, const RunPosition &position) {
   w.begin(kFlow);
   w.put(flow.layers), w.put(flow.driven);
   w.put(flow.emitted), w.put(flow.removed), w.put(flow.dropped_layers);
+  w.put(flow.escaped), w.put(flow.first_escape_time);
+  for (int k = 0; k < 3; ++k) w.put(flow.first_escape[k]);
   const boundary::StaticBoundary::State walls = world.boundary.walls().state();
   w.begin(kWalls);
   w.put(walls.x), w.put(walls.volume), w.put(walls.count);
@@ -254,6 +256,8 @@ RunPosition restore_checkpoint(std::string bytes, const std::string &name, World
   r.get(flow.layers), r.get(flow.driven);
   flow.emitted = r.get<std::uint64_t>(), flow.removed = r.get<std::uint64_t>();
   flow.dropped_layers = r.get<std::uint64_t>();
+  flow.escaped = r.get<std::uint64_t>(), flow.first_escape_time = r.get<double>();
+  for (int k = 0; k < 3; ++k) flow.first_escape[k] = r.get<double>();
   boundary::StaticBoundary::State walls;
   r.begin(kWalls);
   r.get(walls.x), r.get(walls.volume), r.get(walls.count);

@@ -71,7 +71,10 @@ void write_summary(const std::filesystem::path &path, const World &world, const 
   j["removed_by_bodies"] = world.removed_by_links;
   const coupling::EmittersAndSinks::State &flow = world.flow.state();
   j["emitted_particles"] = flow.emitted;
-  j["removed_by_sinks"] = flow.removed;
+  j["removed_by_sinks"] = flow.removed - flow.escaped;
+  // Particles that fell below the escape floor (sph::EscapeFloor), and its height along -g.
+  j["escaped_particles"] = flow.escaped;
+  if (const auto &floor = world.flow.escape_floor()) j["escape_floor_m"] = floor->height;
   j["dropped_emitter_layers"] = flow.dropped_layers;
   j["steps"] = t.steps;
   j["frames"] = t.frames;
@@ -245,6 +248,13 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
                "warning: the emitters dropped {} layers: the fluid held max_particles = {} "
                "particles (see summary.json)\n",
                dropped, world.config.max_particles);
+  if (const auto &flow = world.flow.state(); flow.escaped > 0)
+    fmt::print(stderr,
+               "warning: {} particles fell more than escape_depth below everything the world "
+               "held at the start and were removed, the first at t = {:.4g} s at ({:.4g}, "
+               "{:.4g}, {:.4g}) m (see summary.json)\n",
+               flow.escaped, flow.first_escape_time, flow.first_escape.x(), flow.first_escape.y(),
+               flow.first_escape.z());
   if (options.write_frames) write_summary(options.out / "summary.json", world, totals, divergence);
   if (failure) std::rethrow_exception(failure);
   return totals;

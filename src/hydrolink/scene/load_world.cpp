@@ -603,7 +603,8 @@ void warn_unused(const PluginElement &plugin, WorldConfig &config) {
 void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   const std::vector<Parameter> parameters = sph::plugin_parameters();
   std::vector<std::string_view> single = names_of(parameters);
-  single.insert(single.end(), {"air", "end_time", "max_particles", "output", "transport"});
+  single.insert(single.end(),
+                {"air", "end_time", "escape_depth", "max_particles", "output", "transport"});
   const std::string_view repeatable[] = {"fluid"};
   plugin.expect_children(single, repeatable);
   config.plugin_location = plugin.where();
@@ -620,6 +621,7 @@ void read_plugin(const PluginElement &plugin, WorldConfig &config) {
   }
   warn_unused(plugin, config);
   read_number(plugin, "end_time", config.end_time, kPositive);
+  read_number(plugin, "escape_depth", config.escape_depth, kPositive);
   if (const auto e = plugin.child("max_particles")) {
     config.max_particles = e->to_int({1, kInf, false, false});
     config.max_particles_location = e->where();

@@ -214,6 +214,9 @@ struct WorldConfig {
   // more, or one that would not fit in the machine's memory (scene/particle_budget).
   long max_particles = 10'000'000;
   std::string max_particles_location{};  // "FILE:LINE" of <max_particles>, when given
+  // <escape_depth>: how far below the lowest thing in the world at the start a particle falls
+  // before it is removed (sph::EscapeFloor), m; 0: one kernel support, 4 particle_radius.
+  double escape_depth = 0.0;
   // The plugin's values for the parameter tables of the step, its solver and its forces
   // (sph/model.hpp, sph/solvers/, sph/forces/); those not given take their defaults there.
   ParameterValues parameters;

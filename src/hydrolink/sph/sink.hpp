@@ -21,4 +21,15 @@ struct SinkModel {
   }
 };
 
+// The outflow of last resort, for every fluid: under gravity, a particle lower than everything
+// the world holds at the start (static surfaces, fluid, links, emitters) has nothing left to land
+// on and only falls faster, cutting every step's CFL time step for nothing. Below this plane it
+// has left the world (driver/build.cpp places it).
+struct EscapeFloor {
+  Vec3 up = Vec3::UnitZ();  // against gravity, unit
+  double height = 0.0;      // m along `up`
+
+  bool below(const Vec3f &x) const { return up.dot(x.cast<double>()) < height; }
+};
+
 }  // namespace hydrolink::sph
