@@ -2,7 +2,8 @@
 // wheels: each module slides easily along its axis (<mu> 0.1 along <fdir1> = its x) and hardly
 // sideways (<mu2> 1.0), so the travelling wave that swims it forward in water pushes it
 // forward on ground too. With the same friction in every direction (the low or the high one)
-// the wave only wiggles it in place: the anisotropy is what makes it crawl.
+// the wave only wiggles it in place: the anisotropy is what makes it crawl. Pushed without the
+// wave, the modules slide along their axis and hold across it.
 //
 // Only the rigid side runs here (gz-physics/DART and the TravellingWave controller, as
 // coupling::advance_rigid steps them in a coupled world); the fluid block the world format asks
@@ -95,6 +96,33 @@ Crawl crawl(const char *name, const scene::Surface *surface = nullptr) {
       "course %.1f deg off the heading\n",
       name, d.x(), d.y(), kCycles, out.speed, out.speed * kBodyLength * kFrequency, out.course);
   return out;
+}
+
+// The modules alone, joints free: pushed along their axis with half their weight they slide with
+// Coulomb's acceleration for mu 0.1, g (0.5 - 0.1); pushed as hard across it they hold (mu2 1.0).
+TEST(Crawling, ModulesSlideAlongTheirAxisAndHoldAcrossIt) {
+  const scene::WorldConfig config = ground_world();
+  constexpr double kPush = 0.5, kTime = 0.3, kGravity = 9.81;  // of the weight; s; m/s^2
+  const auto pushed = [&](const Vec3 &direction) {
+    auto rigid = rigid::make_rigid_world(config);
+    std::vector<rigid::Wrench> wrenches;
+    for (const scene::Link &l : config.links)
+      wrenches.push_back({kPush * l.mass * kGravity * direction, Vec3::Zero()});
+    std::vector<rigid::LinkState> links;
+    rigid->read_links(links);
+    const Vec3 start = links.front().center_of_mass;
+    while (rigid->time() < kTime - 1e-9) rigid->step(rigid->max_step(), wrenches, {});
+    rigid->read_links(links);
+    return Vec3(links.front().center_of_mass - start);
+  };
+  const Vec3 along = pushed(Vec3::UnitX()), across = pushed(Vec3::UnitY());
+  const double expected = kGravity * (kPush - 0.1);
+  const double measured = 2.0 * along.x() / (kTime * kTime);
+  std::printf("  pushed along with half the weight: a = %.3f m/s^2 (Coulomb with mu 0.1: %.3f); "
+              "across: moved %.2e m in %.1f s\n",
+              measured, expected, across.norm(), kTime);
+  EXPECT_NEAR(measured, expected, 0.03 * expected);
+  EXPECT_LT(across.norm(), 1e-3);
 }
 
 TEST(Crawling, AnisotropicFrictionCrawlsForwardAndIsotropicDoesNot) {
