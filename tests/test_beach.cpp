@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 namespace hydrolink::testing {
 namespace {
@@ -53,7 +54,7 @@ Zone zone(const std::vector<Sample> &s, double t_from, double a, double b) {
   Zone z{from.t, to.t};
   const Eigen::Vector2d d = (to.head - from.head).head<2>();
   z.speed = d.norm() / kBodyLength / ((to.t - from.t) / kPeriod);
-  z.course = std::atan2(d.y(), d.x()) * 180 / M_PI;
+  z.course = std::atan2(d.y(), d.x()) * 180 / std::numbers::pi;
   return z;
 }
 

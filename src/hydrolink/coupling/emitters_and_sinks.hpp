@@ -1,8 +1,8 @@
 // The fluid's inflow and outflow, applied at the start of each exchange: the sinks take the
-// particles inside them and the escape floor those that fell out of the world, each emitter drives the layers still in its nozzle and adds the layers
-// due by now (sph/emitter.hpp), from where its link is and moving with it. What it carries from
-// one exchange to the next (layers out and driven, particles emitted and removed) goes into
-// checkpoints.
+// particles inside them and the escape floor those that fell out of the world, and each emitter
+// drives the layers still in its nozzle and adds the layers due by now (sph/emitter.hpp), from
+// where its link is and moving with it. What it carries from one exchange to the next (layers
+// out and driven, particles emitted, removed and escaped) goes into checkpoints.
 //
 // An emitter on a link pushes back on it (a jet's thrust): the link receives minus the momentum
 // its emitter gave the fluid, the new particles' m v and the driving of the layers in the

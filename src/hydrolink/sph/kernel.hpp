@@ -78,6 +78,16 @@ class WendlandKernel {
   float h_, inv_h_, k_;
 };
 
+// Calls f(r) with the distance r from one point of a cubic lattice of the given spacing to each
+// point (itself included) of the cube that holds every point closer than `reach`.
+template <class F>
+void for_each_lattice_distance(double reach, double spacing, F &&f) {
+  const int n = static_cast<int>(std::ceil(reach / spacing));
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k) f(spacing * std::sqrt(double(i * i + j * j + k * k)));
+}
+
 // Sum of W over a cubic lattice of the given spacing, seen from one of its points: what the
 // density estimate counts per unit mass in a fluid at rest on that lattice. 1 / spacing^3 would
 // be exact; the cubic spline at support 2 spacings is within 0.01 %, Wendland C2 3.4 % above.
@@ -85,14 +95,10 @@ class WendlandKernel {
 // numerical viscosity).
 template <class Kernel>
 double lattice_sum(const Kernel &kernel, double spacing, int power = 0) {
-  const int n = static_cast<int>(std::ceil(kernel.support() / spacing));
   double sum = 0.0;
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j)
-      for (int k = -n; k <= n; ++k) {
-        const double r = spacing * std::sqrt(double(i * i + j * j + k * k));
-        sum += kernel.value(static_cast<float>(r)) * std::pow(r, power);
-      }
+  for_each_lattice_distance(kernel.support(), spacing, [&](double r) {
+    sum += kernel.value(static_cast<float>(r)) * std::pow(r, power);
+  });
   return sum;
 }
 

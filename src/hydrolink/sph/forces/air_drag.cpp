@@ -1,4 +1,5 @@
 #include "hydrolink/sph/forces/air_drag.hpp"
+#include "hydrolink/sph/kernel.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -15,14 +16,8 @@ constexpr float kPi = std::numbers::pi_v<float>;
 // Lattice points of spacing `spacing` closer than `support` to a point of the lattice, itself
 // excluded: the neighbours of a particle inside the fluid at rest.
 float lattice_neighbours(float support, float spacing) {
-  const int reach = static_cast<int>(std::ceil(support / spacing));
   int count = 0;
-  for (int i = -reach; i <= reach; ++i)
-    for (int j = -reach; j <= reach; ++j)
-      for (int k = -reach; k <= reach; ++k) {
-        const float r = spacing * std::sqrt(static_cast<float>(i * i + j * j + k * k));
-        if (r > 0.0f && r < support) ++count;
-      }
+  for_each_lattice_distance(support, spacing, [&](double r) { count += r > 0.0 && r < support; });
   return static_cast<float>(count);
 }
 

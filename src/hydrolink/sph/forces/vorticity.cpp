@@ -20,29 +20,27 @@ Vorticity::Vorticity(const FluidModel &model)
       smoothing_(static_cast<float>(model.parameters.number(Xsph::kCoefficient) *
                                     lattice_sum(model.kernel, model.diameter(), 2) /
                                     lattice_sum(model.kernel, model.diameter()) / 6.0)),
-      largest_step_(model.max_time_step) {
-  for (const FluidModel::Material &m : model.materials) {
-    requested_.push_back(m.vorticity);
-    viscosity_.push_back(m.viscosity);
-  }
-  coefficient_ = requested_;
+      largest_step_(model.max_time_step),
+      materials_(model.materials) {
+  for (const FluidModel::Material &m : materials_) coefficient_.push_back(m.vorticity);
 }
 
 std::string Vorticity::describe() const {
   std::string out = fmt::format("microinertia {:.3g} m^2;", inertia_);
-  for (std::size_t k = 0; k < requested_.size(); ++k) {
-    if (requested_[k] == 0.0f) continue;
+  for (std::size_t k = 0; k < materials_.size(); ++k) {
+    const float nu_t = materials_[k].vorticity;
+    if (nu_t == 0.0f) continue;
     out += fmt::format(
         " fluid {}: nu_t {:.3g} m^2/s, capped at {:.3g} m^2/s at the largest "
         "step, omega relaxing at {:.3g} 1/s;",
-        k, requested_[k], cap(k, largest_step_), 2.0f * requested_[k] / inertia_);
+        k, nu_t, cap(k, largest_step_), 2.0f * nu_t / inertia_);
   }
   out.pop_back();
   return out;
 }
 
 float Vorticity::cap(std::size_t fluid, float dt) const {
-  return viscosity_[fluid] + smoothing_ / dt;
+  return materials_[fluid].viscosity + smoothing_ / dt;
 }
 
 Vec3f Vorticity::omega(std::size_t i) const {
@@ -62,8 +60,8 @@ void Vorticity::apply(StepContext &ctx) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
   const float dt = ctx.previous_dt > 0.0f ? ctx.previous_dt : largest_step_;
-  for (std::size_t k = 0; k < requested_.size(); ++k)
-    coefficient_[k] = std::min(requested_[k], cap(k, dt));
+  for (std::size_t k = 0; k < materials_.size(); ++k)
+    coefficient_[k] = std::min(materials_[k].vorticity, cap(k, dt));
   seen_omega_.resize(n);
   for (std::int64_t i = 0; i < n; ++i) seen_omega_[i] = omega(i);
 #pragma omp parallel for schedule(static)

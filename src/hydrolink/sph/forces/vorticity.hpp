@@ -66,12 +66,12 @@ class Vorticity final : public Force {
   // The most nu_t fluid `fluid` may have at steps of dt (m^2/s).
   float cap(std::size_t fluid, float dt) const;
 
-  std::vector<float> requested_;    // nu_t per fluid, m^2/s, as the world gives it
-  std::vector<float> viscosity_;    // nu per fluid, m^2/s
-  std::vector<float> coefficient_;  // nu_t per fluid this step, within the cap
+  std::vector<float> coefficient_;  // nu_t per fluid this step, m^2/s, within the cap
   float inertia_;                   // Theta, m^2
   float smoothing_;                 // c <|x|^2>_W / 6, m^2: XSPH's viscosity times dt
   float largest_step_;              // max_time_step, s
+  // Per fluid: its viscosity nu and the nu_t the world gives (<vorticity>), m^2/s.
+  std::vector<FluidModel::Material> materials_;
   std::vector<Vec3f> seen_omega_;   // what apply() used, for the wall reaction
 };
 
