@@ -279,29 +279,39 @@ TEST(EscapeFloor, WaterRunningOffATableIsRemovedOnceBelowEverything) {
   for (const Vec3f &x : world->boundary.view().x) lowest = std::min(lowest, double(x.z()));
   EXPECT_NEAR(floor->height, lowest - 4 * 0.005, 1e-6);
   const std::size_t start = world->fluid.particles().size();
-  std::map<std::int32_t, double> height;  // id -> z after the last step
+  const Vec3 g = world->fluid.model().gravity.cast<double>();
+  // id -> z and mechanical energy after the last step
+  std::map<std::int32_t, std::pair<double, double>> last;
   std::size_t wrongly_removed = 0, removed = 0;
+  double energy_removed = 0.0, energy_booked = 0.0;  // J
   testing::run_in_memory(*world, 0.4, [&](const driver::World &w, const sph::StepStats &) {
     const auto &p = w.fluid.particles();
     std::set<std::int32_t> present(p.id.begin(), p.id.end());
-    for (const auto &[id, z] : height)
+    for (const auto &[id, z_and_energy] : last)
       if (!present.count(id)) {
         ++removed;
-        if (z >= floor->height) ++wrongly_removed;
+        if (z_and_energy.first >= floor->height) ++wrongly_removed;
+        energy_removed += z_and_energy.second;
       }
-    height.clear();
-    for (std::size_t i = 0; i < p.size(); ++i) height[p.id[i]] = p.x[i].z();
+    energy_booked -= w.flow.flow_energy();
+    last.clear();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      last[p.id[i]] = {p.x[i].z(), sph::mechanical_energy(p, i, g)};
   });
   const auto &flow = world->flow.state();
   std::printf("  %zu of %zu particles fell below the floor at z = %.4f m and were removed, the "
-              "first at t = %.3f s\n",
-              removed, start, floor->height, flow.first_escape_time);
+              "first at t = %.3f s, taking %.6g J of mechanical energy (booked: %.6g J)\n",
+              removed, start, floor->height, flow.first_escape_time, energy_removed,
+              energy_booked);
   EXPECT_GT(removed, start / 10);
   EXPECT_EQ(wrongly_removed, 0u);
   EXPECT_EQ(flow.escaped, removed);
   EXPECT_EQ(flow.removed, removed);
   EXPECT_EQ(world->fluid.particles().size(), start - removed);
   EXPECT_LT(flow.first_escape.z(), floor->height);
+  // The divergence watch's energy budget books what leaves exactly (double sums of the same
+  // terms, in another order).
+  EXPECT_NEAR(energy_booked, energy_removed, 1e-12 * removed);
 }
 
 TEST(EscapeFloor, NoneWhereTheWorldHasNoBottom) {

@@ -10,8 +10,10 @@
 // first step (the energy check catches it); they are left out until that is fixed.
 // And a dam break at each radius, every parameter at its default: a column of water at the end
 // of a long closed tank collapses, runs up the far wall to the lid and back, and stays inside.
+// And a slow blow-up that only the divergence watch's energy budget catches.
 #include "body_worlds.hpp"
 #include "hydrolink/sph/solvers/jacobi.hpp"
+#include "hydrolink/sph/time_step.hpp"
 
 #include <gtest/gtest.h>
 
@@ -181,6 +183,65 @@ INSTANTIATE_TEST_SUITE_P(EachRadius, DamBreak, ::testing::Values(0.0025, 0.005, 
                          [](const ::testing::TestParamInfo<double> &info) {
                            return fmt::format("r{}um", static_cast<int>(info.param * 1e6));
                          });
+
+// A blow-up too slow for the windowed energy check: a pool whose motion an unstable model
+// amplifies. After every step each particle's velocity grows by the factor 1 + rate dt, with
+// energy that nothing in the world supplies (the test adds it). At 3 per second the kinetic
+// energy grows by e^0.3 = 1.35 per 0.05 s window at most, less than the 1.5 that check allows.
+// A pool of n x n diameters, 8 deep, r = 5 mm, every parameter at its default.
+struct Amplified {
+  std::string check;               // the check that stopped the run, "" if none
+  double time = 0.0, added = 0.0;  // s, J by then
+  double settling = 0.0;           // J: the pool falling one particle radius, M g r
+};
+
+Amplified amplify_a_pool(int n, double rate, double end) {
+  const double r = 0.005, d = 2.0 * r, l = n * d, depth = 8 * d;
+  const std::string text = fmt::format(
+      "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"pool\">\n"
+      "<gravity>0 0 -9.81</gravity>\n"
+      "<model name=\"pool\"><static>true</static><link name=\"walls\">\n{}</link></model>\n"
+      "<plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
+      "<particle_radius>{}</particle_radius>\n"
+      "<fluid name=\"water\"><block><min>0 0 0</min><max>{} {} {}</max></block></fluid>\n"
+      "</plugin></world></sdf>\n",
+      testing::open_tank_walls(l, l, 2.0 * depth, 4.0 * r), r, l, l, depth);
+  auto world = driver::build_world(testing::load_text_world(text, fmt::format("pool{}", n)));
+  Amplified a;
+  const auto &start = world->fluid.particles();
+  for (std::size_t i = 0; i < start.size(); ++i) a.settling += double(start.mass[i]) * 9.81 * r;
+  auto amplify = [&](const driver::World &, const sph::StepStats &s) {
+    sph::FluidParticles &p = world->fluid.particles_between_steps();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double before = p.v[i].squaredNorm();
+      p.v[i] *= float(1.0 + rate * s.dt);
+      a.added += 0.5 * double(p.mass[i]) * (p.v[i].squaredNorm() - before);
+    }
+  };
+  try {
+    testing::run_in_memory(*world, end, amplify);
+  } catch (const sph::DivergenceError &e) {
+    a.check = e.check;
+  }
+  a.time = world->fluid.time();
+  return a;
+}
+
+TEST(SlowBlowUp, AnAmplifiedPoolRunsOutOfEnergyBudget) {
+  const Amplified still = amplify_a_pool(30, 0.0, 1.5);
+  const Amplified amplified = amplify_a_pool(30, 8.0, 1.5);
+  std::printf("  still pool: stopped by '%s' at %.3f s\n", still.check.c_str(), still.time);
+  std::printf(
+      "  amplified pool: stopped by '%s' at %.3f s, after %.4g J were added (%.2f times M g r = "
+      "%.4g J)\n",
+      amplified.check.c_str(), amplified.time, amplified.added,
+      amplified.added / amplified.settling, amplified.settling);
+  EXPECT_EQ(still.check, "");
+  // The windowed check (tried first each step) misses it; the budget, which allows at least
+  // M g r for settling, stops it once that much has been added, and not before.
+  EXPECT_EQ(amplified.check, "energy budget");
+  EXPECT_GT(amplified.added, amplified.settling);
+}
 
 }  // namespace
 }  // namespace hydrolink

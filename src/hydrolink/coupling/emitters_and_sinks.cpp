@@ -25,6 +25,7 @@ void EmittersAndSinks::restore(State state) {
 void EmittersAndSinks::remove_outflow(sph::Simulation &fluid) {
   if (sinks_.empty() && !floor_) return;
   const sph::FluidParticles &p = fluid.particles();
+  const Vec3 g = fluid.model().gravity.cast<double>();
   std::vector<bool> remove(p.size(), false);
   bool any = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -37,6 +38,7 @@ void EmittersAndSinks::remove_outflow(sph::Simulation &fluid) {
       state_.first_escape = p.x[i].cast<double>();
     }
     remove[i] = sunk || escaped;
+    if (remove[i]) flow_energy_ -= sph::mechanical_energy(p, i, g);
     any = any || remove[i];
   }
   if (!any) return;
@@ -71,6 +73,7 @@ double EmittersAndSinks::drive(sph::Simulation &fluid, double time,
   });
   if (state_.driven.empty()) return 0.0;
   sph::FluidParticles &p = fluid.particles_between_steps();
+  const Vec3 g = fluid.model().gravity.cast<double>();
   double work = 0.0;
   Vec3 x, v;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -83,8 +86,10 @@ double EmittersAndSinks::drive(sph::Simulation &fluid, double time,
       // The change as stored, in float, so that the reaction matches it exactly.
       push_back_on_link(l.emitter, x, double(p.mass[i]),
                         v.cast<float>().cast<double>() - p.v[i].cast<double>());
+      flow_energy_ -= sph::mechanical_energy(p, i, g);
       p.x[i] = x.cast<float>();
       p.v[i] = v.cast<float>();
+      flow_energy_ += sph::mechanical_energy(p, i, g);
       break;
     }
   return std::max(work, 0.0);
@@ -92,6 +97,7 @@ double EmittersAndSinks::drive(sph::Simulation &fluid, double time,
 
 void EmittersAndSinks::apply(sph::Simulation &fluid, std::span<const rigid::LinkState> links) {
   emitted_energy_ = 0.0;
+  flow_energy_ = 0.0;
   reactions_.assign(links.size(), {});
   if (empty()) return;
   remove_outflow(fluid);
@@ -122,8 +128,11 @@ void EmittersAndSinks::apply(sph::Simulation &fluid, std::span<const rigid::Link
     state_.dropped_layers += due - out - fit;
     out = due;
   }
-  for (std::size_t i = 0; i < added.size(); ++i)
+  const Vec3 g = fluid.model().gravity.cast<double>();
+  for (std::size_t i = 0; i < added.size(); ++i) {
     emitted_energy_ += 0.5 * double(added.mass[i]) * double(added.v[i].squaredNorm());
+    flow_energy_ += sph::mechanical_energy(added, i, g);
+  }
   state_.emitted += added.size();
   fluid.add_particles(added);
 }

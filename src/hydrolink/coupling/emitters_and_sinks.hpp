@@ -65,6 +65,9 @@ class EmittersAndSinks {
   // Energy the last apply() brought in, J: the kinetic energy of the new particles and the work
   // of driving the layers in the nozzles (the divergence watch counts it as supplied).
   double emitted_energy() const { return emitted_energy_; }
+  // What the last apply() changed the fluid's mechanical energy (sph::mechanical_energy) by, J:
+  // the particles it added and moved along their nozzles, less those it removed.
+  double flow_energy() const { return flow_energy_; }
   // The impulse the last apply() gave each link through its emitters (one entry per link).
   const std::vector<sph::BoundaryImpulse> &reactions() const { return reactions_; }
 
@@ -82,7 +85,7 @@ class EmittersAndSinks {
   std::optional<sph::EscapeFloor> floor_;
   std::size_t max_particles_ = 0;
   State state_;
-  double emitted_energy_ = 0.0;
+  double emitted_energy_ = 0.0, flow_energy_ = 0.0;
   std::vector<sph::BoundaryImpulse> reactions_;
 };
 

@@ -18,34 +18,69 @@ double kinetic_energy(const sph::FluidParticles &p, std::size_t i) {
   return 0.5 * double(p.mass[i]) * double(p.v[i].squaredNorm());
 }
 
-}  // namespace
-
-double fluid_kinetic_energy(const sph::FluidParticles &p) {
-  return sph::deterministic_sum(p.size(), [&](std::size_t i) { return kinetic_energy(p, i); });
+// The energy of `mass` falling one particle radius (in at least 1 m/s^2 of gravity), J.
+double one_radius_fall(const World &world, double mass) {
+  return mass * std::max(double(world.fluid.model().gravity.norm()), 1.0) *
+         world.fluid.model().particle_radius;
 }
+
+}  // namespace
 
 DivergenceWatch::DivergenceWatch(const World &world) {
   for (const scene::Collision &c : world.config.static_collisions) {
     walls_.emplace_back(c.shape);
     to_wall_.push_back(c.pose.inverse());
   }
-  start_energy_window(world);
+  const Energies start = measure(world);
+  start_energy_window(world, start);
+  budget_start_ = start.mechanical;
 }
 
-void DivergenceWatch::start_energy_window(const World &world) {
-  const sph::FluidParticles &p = world.fluid.particles();
-  window_energy_ = fluid_kinetic_energy(p);
+void DivergenceWatch::start_energy_window(const World &world, const Energies &now) {
+  window_energy_ = now.kinetic;
   window_start_ = world.fluid.time();
   window_supply_ = 0.0;
-  const double mass =
-      sph::deterministic_sum(p.size(), [&](std::size_t i) { return double(p.mass[i]); });
-  noise_ = mass * std::max(double(world.fluid.model().gravity.norm()), 1.0) *
-           world.fluid.model().particle_radius;
+  noise_ = one_radius_fall(world, now.mass);
+}
+
+DivergenceWatch::Energies DivergenceWatch::measure(const World &world) {
+  const sph::FluidParticles &p = world.fluid.particles();
+  const Vec3 g = world.fluid.model().gravity.cast<double>();
+  // In one pass: gravity's power (its work over the advection x += dt v is dt times it,
+  // exactly), the kinetic and the mechanical energy.
+  const Eigen::Vector4d sums = sph::deterministic_sum(p.size(), [&](std::size_t i) {
+    return Eigen::Vector4d(double(p.mass[i]) * g.dot(p.v[i].cast<double>()),
+                           kinetic_energy(p, i), sph::mechanical_energy(p, i, g),
+                           double(p.mass[i]));
+  });
+  Energies e{sums[1], sums[2], sums[0], 0.0, sums[3]};
+  // The walls' work in pushing the fluid out by a particle radius, r times the integral of the
+  // pressure over the walls: the particles with a boundary neighbour lie in two layers within
+  // the kernel's reach of a wall, each covering (2 r)^2 of it.
+  const sph::Neighbors &n = world.fluid.neighbors();
+  if (n.boundary.particle_count() == p.size()) {
+    const double r = world.fluid.model().particle_radius;
+    e.wall_work = 2.0 * r * r * r * sph::deterministic_sum(p.size(), [&](std::size_t i) {
+      return n.boundary.of(i).empty() ? 0.0 : std::max(double(p.pressure[i]), 0.0);
+    });
+  }
+  // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
+  const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
+  for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {
+    const rigid::LinkState &link = world.exchange.links[k];
+    const sph::BoundaryImpulse &j = impulses[k + 1];
+    const Vec3 about_com = j.angular - link.center_of_mass.cross(j.linear);
+    e.body_work += std::abs(j.linear.dot(link.linear_velocity)) +
+                   std::abs(about_com.dot(link.angular_velocity));
+  }
+  return e;
 }
 
 void DivergenceWatch::check(const World &world, const sph::StepStats &stats) {
   check_walls(world);
-  check_energy(world, stats);
+  const Energies now = measure(world);
+  check_energy(world, stats, now);
+  check_energy_budget(world, stats, now);
   check_time_step(world, stats);
 }
 
@@ -93,29 +128,14 @@ void DivergenceWatch::check_walls(const World &world) const {
 // own error), by half of what it was at the window's start, and by the energy of the whole fluid
 // falling one particle radius (the floor below which motion is noise). Checked every step, so a
 // violent blow-up stops at once.
-void DivergenceWatch::check_energy(const World &world, const sph::StepStats &stats) {
-  const sph::FluidParticles &p = world.fluid.particles();
-  const Vec3 g = world.fluid.model().gravity.cast<double>();
-  if (world.fluid.time() - window_start_ >= kEnergyWindow) start_energy_window(world);
-  // In one pass: gravity's power (its work over the advection x += dt v is dt times it,
-  // exactly) and the kinetic energy.
-  const Eigen::Vector2d sums = sph::deterministic_sum(p.size(), [&](std::size_t i) {
-    return Eigen::Vector2d(double(p.mass[i]) * g.dot(p.v[i].cast<double>()),
-                           kinetic_energy(p, i));
-  });
+void DivergenceWatch::check_energy(const World &world, const sph::StepStats &stats,
+                                   const Energies &now) {
+  if (world.fluid.time() - window_start_ >= kEnergyWindow) start_energy_window(world, now);
   // What the emitters brought in at the exchange's start counts as supplied.
-  double supply = stats.dt * sums[0] + world.flow.emitted_energy() + stats.forces_work;
-  // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
-  const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
-  for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {
-    const rigid::LinkState &link = world.exchange.links[k];
-    const sph::BoundaryImpulse &j = impulses[k + 1];
-    const Vec3 about_com = j.angular - link.center_of_mass.cross(j.linear);
-    supply += std::abs(j.linear.dot(link.linear_velocity)) +
-              std::abs(about_com.dot(link.angular_velocity));
-  }
+  const double supply = stats.dt * now.gravity_power + world.flow.emitted_energy() +
+                        stats.forces_work + now.body_work;
   window_supply_ += std::max(supply, 0.0);
-  const double energy = sums[1];
+  const double energy = now.kinetic;
   const double allowed = 1.5 * window_energy_ + 2.0 * window_supply_ + noise_;
   if (energy > allowed)
     throw sph::DivergenceError(
@@ -123,6 +143,32 @@ void DivergenceWatch::check_energy(const World &world, const sph::StepStats &sta
         fmt::format("the fluid's kinetic energy rose from {:.4g} J to {:.4g} J in {:.3g} s, while "
                     "gravity, the moving bodies and the forces supplied at most {:.4g} J",
                     window_energy_, energy, world.fluid.time() - window_start_, window_supply_));
+}
+
+// Over the whole run: the fluid's mechanical energy may exceed its start by twice what the bodies
+// and the forces supplied, plus what settling off the initial lattice releases: the energy of
+// the most fluid the run held falling one particle radius, and the walls pushing the fluid out
+// by half a radius (the Akinci walls hold it a little farther off than the lattice put it; in a
+// narrow tank that lifts the water by several radii). The emitters', sinks' and escape floor's
+// inflow and outflow are booked exactly, so a particle that leaves still counts. Gravity
+// supplies nothing here (it turns potential into kinetic energy), and the fluid on its own only
+// loses energy, so a blow-up too slow for the windows of check_energy (growing by less than half
+// of a window's start in each) still exhausts this budget.
+void DivergenceWatch::check_energy_budget(const World &world, const sph::StepStats &stats,
+                                          const Energies &now) {
+  budget_flow_ += world.flow.flow_energy();
+  budget_supply_ += now.body_work + std::max(stats.forces_work, 0.0);
+  budget_mass_ = std::max(budget_mass_, now.mass);
+  budget_wall_work_ = std::max(budget_wall_work_, now.wall_work);
+  const double settling = one_radius_fall(world, budget_mass_) + 0.5 * budget_wall_work_;
+  const double gained = now.mechanical - budget_start_ - budget_flow_;
+  if (gained > 2.0 * budget_supply_ + settling)
+    throw sph::DivergenceError(
+        world.fluid.time(), "energy budget",
+        fmt::format("the fluid has gained {:.4g} J of mechanical energy since the start, while "
+                    "the moving bodies and the forces supplied at most {:.4g} J (allowed: twice "
+                    "that plus {:.4g} J for settling)",
+                    gained, budget_supply_, settling));
 }
 
 // Counts only steps that the CFL condition wanted shorter than min_time_step: a world may set

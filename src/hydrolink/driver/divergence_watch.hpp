@@ -3,6 +3,9 @@
 //   wall:      a fluid particle deeper than one particle radius inside a static collision;
 //   energy:    the fluid's kinetic energy growing faster than gravity, the moving bodies and the
 //              emitters can supply (over windows of kEnergyWindow simulated seconds);
+//   energy budget: the fluid's mechanical energy, over the whole run (from the watch's start),
+//              exceeding its start by more than the bodies and the forces supplied (a blow-up
+//              too slow for the windows: a model that amplifies a large pool's motion);
 //   time step: the step cut to min_time_step for kStuckSteps steps in a row (something moves
 //              faster than the step can follow).
 // Each throws sph::DivergenceError naming the check, the time and the particle or the amounts.
@@ -26,18 +29,30 @@ class DivergenceWatch {
 
  private:
   void check_walls(const World &world) const;
-  void check_energy(const World &world, const sph::StepStats &stats);
-  void start_energy_window(const World &world);
+  struct Energies {
+    double kinetic = 0.0, mechanical = 0.0;  // of the fluid, J
+    double gravity_power = 0.0;              // on the fluid, W
+    double body_work = 0.0;                  // the moving bodies' on the fluid this step, J
+    double mass = 0.0;                       // of the fluid, kg
+    double wall_work = 0.0;                  // see measure(), J
+  };
+  static Energies measure(const World &world);
+  void check_energy(const World &world, const sph::StepStats &stats, const Energies &now);
+  void check_energy_budget(const World &world, const sph::StepStats &stats,
+                           const Energies &now);
+  void start_energy_window(const World &world, const Energies &now);
   void check_time_step(const World &world, const sph::StepStats &stats);
 
   std::vector<boundary::ShapeDistance> walls_;
   std::vector<Eigen::Isometry3d> to_wall_;  // world frame to each static collision's frame
   double window_start_ = 0.0, window_energy_ = 0.0, window_supply_ = 0.0;
   double noise_ = 0.0;  // J, see check_energy
+  // See check_energy_budget: the fluid's mechanical energy at the start, what the emitters,
+  // sinks and escape floor moved in and out since, what the bodies and forces supplied, the
+  // largest wall work (J), and the most fluid the run has held (kg).
+  double budget_start_ = 0.0, budget_flow_ = 0.0, budget_supply_ = 0.0;
+  double budget_wall_work_ = 0.0, budget_mass_ = 0.0;
   int stuck_steps_ = 0;
 };
-
-// Kinetic energy of the fluid, J (deterministic sum).
-double fluid_kinetic_energy(const sph::FluidParticles &p);
 
 }  // namespace hydrolink::driver

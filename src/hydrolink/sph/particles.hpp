@@ -44,4 +44,9 @@ struct FluidParticles {
   std::vector<std::uint32_t> id_order() const;
 };
 
+// Kinetic plus potential energy of particle i in gravity g, J (potential zero at the origin).
+inline double mechanical_energy(const FluidParticles &p, std::size_t i, const Vec3 &g) {
+  return double(p.mass[i]) * (0.5 * double(p.v[i].squaredNorm()) - g.dot(p.x[i].cast<double>()));
+}
+
 }  // namespace hydrolink::sph

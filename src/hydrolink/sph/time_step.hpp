@@ -25,8 +25,8 @@ inline constexpr float kGravityStepFactor = 0.125f;
 
 class DivergenceError : public std::runtime_error {
  public:
-  // check: a short name of the check ("speed", "wall", "energy", "time step"); detail: what it
-  // found, naming the particle or body and where.
+  // check: a short name of the check ("speed", "wall", "energy", "energy budget", "time step");
+  // detail: what it found, naming the particle or body and where.
   DivergenceError(double time, std::string check, const std::string &detail);
   double time;
   std::string check;
