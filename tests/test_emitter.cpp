@@ -338,5 +338,43 @@ TEST(EscapeFloor, NoneWhereTheWorldHasNoBottom) {
   EXPECT_LT(sideways->height, -0.05);
 }
 
+// A 2 cm box released beside the table falls past everything. While it is above the floor its
+// speed holds the CFL time step like any body's; once it is a kernel support below the floor,
+// where no fluid can be, it no longer does, and the steps grow back to what the water needs.
+TEST(EscapeFloor, ABodyFallenOffTheWorldNoLongerHoldsTheTimeStep) {
+  const std::string box = testing::box_model("box", "0.1 0 0.05 0 0 0", {0.02, 0.02, 0.02}, 1000);
+  auto world = driver::build_world(testing::load_text_world(table_world("0 0 -9.81", box),
+                                                            "table_falling_box"));
+  const auto &floor = world->flow.escape_floor();
+  ASSERT_TRUE(floor.has_value());
+  const double support = 4 * 0.005;
+  int above = 0, gone = 0, held_while_above = 0, held_once_gone = 0;
+  double last_dt = 0.0;
+  testing::run_in_memory(*world, 0.6, [&](const driver::World &w, const sph::StepStats &s) {
+    const double z = w.exchange.links[0].pose.translation().z();
+    const float speed = w.boundary.view().max_speed;
+    // The view was placed at the step's start, before the step's fall added g dt to the speed.
+    const double v = w.exchange.links[0].linear_velocity.norm();
+    if (z - 0.01 > floor->height) {
+      if (v < 0.1) return;
+      ++above;
+      held_while_above += speed > 0.5 * v;
+    } else if (z + 0.01 < floor->height - support) {
+      ++gone;
+      held_once_gone += speed > 0.0f;
+      last_dt = s.dt;
+    }
+  });
+  const double fall_speed = world->exchange.links[0].linear_velocity.norm();
+  std::printf("  %d steps with the box above the floor, %d after it fell a support below; last "
+              "step %.3g s, while the CFL step at the box's %.2f m/s would be %.3g s\n",
+              above, gone, last_dt, fall_speed, 0.4 * 0.01 / fall_speed);
+  ASSERT_GT(above, 0);
+  ASSERT_GT(gone, 0);
+  EXPECT_EQ(held_while_above, above);
+  EXPECT_EQ(held_once_gone, 0);
+  EXPECT_GT(last_dt, 2.0 * 0.4 * 0.01 / fall_speed);
+}
+
 }  // namespace
 }  // namespace hydrolink

@@ -18,10 +18,11 @@ void BoundarySet::copy_walls() {
   std::fill(owner_.begin() + first, owner_.end(), 0);
 }
 
-void BoundarySet::update(std::span<const rigid::LinkState> motion, std::span<const Vec3f> fluid_x) {
+void BoundarySet::update(std::span<const rigid::LinkState> motion, std::span<const Vec3f> fluid_x,
+                         const std::optional<sph::EscapeFloor> &floor) {
   if (walls_.extend_planes(fluid_x)) copy_walls();
   if (links_.size() == 0) return;
-  links_.place(motion);
+  links_.place(motion, floor);
   std::copy(links_.x().begin(), links_.x().end(), x_.begin());
   std::copy(links_.velocity().begin(), links_.velocity().end(), velocity_.begin());
   std::copy(links_.volume().begin(), links_.volume().end(), volume_.begin());

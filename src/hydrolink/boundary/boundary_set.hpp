@@ -14,8 +14,9 @@ class BoundarySet {
   BoundarySet(StaticBoundary walls, MovingBoundary links);
 
   // Places the links at `motion`, samples plane tiles the fluid has come near, and refreshes
-  // the arrays the view points into.
-  void update(std::span<const rigid::LinkState> motion, std::span<const Vec3f> fluid_x);
+  // the arrays the view points into. `floor`: see MovingBoundary::place.
+  void update(std::span<const rigid::LinkState> motion, std::span<const Vec3f> fluid_x,
+              const std::optional<sph::EscapeFloor> &floor);
 
   // Valid until the next update().
   sph::BoundaryView view() const;

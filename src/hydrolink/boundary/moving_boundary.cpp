@@ -41,8 +41,10 @@ MovingBoundary::MovingBoundary(const std::vector<scene::Link> &links, double par
   }
 }
 
-void MovingBoundary::place(std::span<const rigid::LinkState> motion) {
+void MovingBoundary::place(std::span<const rigid::LinkState> motion,
+                           const std::optional<sph::EscapeFloor> &floor) {
   const std::size_t n = local_x_.size();
+  const double reach = grid_.cell_size();  // the kernel's support
   world_x_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     world_x_[i] = (motion[local_link_[i]].pose * local_x_[i].cast<double>()).cast<float>();
@@ -58,7 +60,9 @@ void MovingBoundary::place(std::span<const rigid::LinkState> motion) {
                        .cast<float>();
     volume_[i] = local_volume_[k];
     link_[i] = local_link_[k];
-    max_speed_ = std::max(max_speed_, velocity_[i].norm());
+    const bool gone = floor && floor->up.dot(x_[i].cast<double>()) < floor->height - reach &&
+                      floor->up.dot(velocity_[i].cast<double>()) <= 0.0;
+    if (!gone) max_speed_ = std::max(max_speed_, velocity_[i].norm());
   }
   grid_.index(x_);
 }

@@ -7,8 +7,10 @@
 #include "hydrolink/scene/world_config.hpp"
 #include "hydrolink/sph/cell_grid.hpp"
 #include "hydrolink/sph/kernel.hpp"
+#include "hydrolink/sph/sink.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,8 +22,11 @@ class MovingBoundary {
   MovingBoundary(const std::vector<scene::Link> &links, double particle_diameter, double spacing,
                  const sph::AnyKernel &kernel);
 
-  // Moves every link's particles to its pose, sorted by cell and indexed in grid().
-  void place(std::span<const rigid::LinkState> motion);
+  // Moves every link's particles to its pose, sorted by cell and indexed in grid(). Below the
+  // escape floor (if any) by more than a kernel support no fluid is within reach, so a particle
+  // there that moves down (a link fallen off the world) does not count in max_speed().
+  void place(std::span<const rigid::LinkState> motion,
+             const std::optional<sph::EscapeFloor> &floor);
 
   std::span<const Vec3f> x() const { return x_; }
   std::span<const Vec3f> velocity() const { return velocity_; }

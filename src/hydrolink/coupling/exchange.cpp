@@ -40,7 +40,7 @@ const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
   const auto flow_start = Clock::now();
   flow.apply(fluid, state.links);
   const auto flow_end = Clock::now();
-  boundary.update(state.links, fluid.particles().x);
+  boundary.update(state.links, fluid.particles().x, flow.escape_floor());
   const auto fluid_start = Clock::now();
   const sph::StepStats &stats = fluid.step(boundary.view(), max_dt);
   const auto fluid_end = Clock::now();

@@ -213,7 +213,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
     world->rigid->read_links(world->exchange.links);
     world->rigid->read_joints(world->exchange.joints);
   }
-  world->boundary.update(world->exchange.links, world->fluid.particles().x);
+  world->boundary.update(world->exchange.links, world->fluid.particles().x, std::nullopt);
   world->flow = make_flow(
       config, model_kernel, r,
       escape_floor(config, world->boundary.view(), world->fluid.particles().x, r));
