@@ -193,7 +193,10 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
   DivergenceWatch watch(world);
   try {
     while (world.fluid.time() < options.end_time - eps) {
-      if (options.live) options.live->wait_while_paused(options.interrupt);
+      if (options.live && options.live->paused()) {
+        options.live->offer(snapshot_now(), real_time_factor());
+        options.live->wait_while_paused(options.interrupt);
+      }
       if (options.interrupt && options.interrupt->load()) {
         totals.interrupted = true;
         break;

@@ -19,6 +19,9 @@ class LiveSink {
   virtual bool watched() const = 0;
   // The newest state; returns without waiting for any watcher.
   virtual void offer(std::shared_ptr<const io::Snapshot> snapshot, double real_time_factor) = 0;
+  // True once a watcher has asked for a pause: the run then offers the state it stopped at
+  // (the newest offer may be older) and waits.
+  virtual bool paused() const = 0;
   // Returns when the run is not paused by a watcher, or when `interrupt` (may be null) is set.
   virtual void wait_while_paused(const std::atomic<bool> *interrupt) = 0;
 };

@@ -42,6 +42,8 @@ LiveView::~LiveView() {
 void LiveView::offer(std::shared_ptr<const io::Snapshot> snapshot, double real_time_factor) {
   const std::lock_guard lock(mutex_);
   snapshot_ = std::move(snapshot);
+  // Paused as offered: a pause asked for during the step that made it holds the run at it.
+  snapshot_paused_ = paused_;
   real_time_factor_ = real_time_factor;
   dirty_ = true;
   changed_.notify_all();
@@ -51,9 +53,19 @@ bool LiveView::command(const std::string &text) {
   if (text != "pause" && text != "resume") return false;
   const std::lock_guard lock(mutex_);
   paused_ = text == "pause";
-  dirty_ = snapshot_ != nullptr;  // the page learns the new state from the next frame
+  // The page learns of a pause from the frame the run offers once it has stopped (the newest
+  // offer may be older than that), and of a resume at once.
+  if (!paused_) {
+    snapshot_paused_ = false;
+    dirty_ = snapshot_ != nullptr;
+  }
   changed_.notify_all();
   return true;
+}
+
+bool LiveView::paused() const {
+  const std::lock_guard lock(mutex_);
+  return paused_;
 }
 
 void LiveView::wait_while_paused(const std::atomic<bool> *interrupt) {
@@ -72,7 +84,7 @@ void LiveView::encode_loop() {
     if (!dirty_) return;
     dirty_ = false;
     const std::shared_ptr<const io::Snapshot> snapshot = snapshot_;
-    const RunStatus status{true, paused_, real_time_factor_};
+    const RunStatus status{true, snapshot_paused_, real_time_factor_};
     lock.unlock();
     const auto message = std::make_shared<const std::string>(encode_frame(
         snapshot->time, io::fluid_frame(snapshot->particles, snapshot->time, particle_radius_),

@@ -35,6 +35,7 @@ class LiveView final : public io::LiveSink {
   double rate() const override { return kRate; }
   bool watched() const override { return clients() > 0; }
   void offer(std::shared_ptr<const io::Snapshot> snapshot, double real_time_factor) override;
+  bool paused() const override;
   void wait_while_paused(const std::atomic<bool> *interrupt) override;
 
  private:
@@ -43,11 +44,12 @@ class LiveView final : public io::LiveSink {
 
   io::BodySurfaces surfaces_;
   double particle_radius_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::shared_ptr<const io::Snapshot> snapshot_;  // the newest offered
   double real_time_factor_ = 0.0;
   bool paused_ = false, dirty_ = false, stopping_ = false;
+  bool snapshot_paused_ = false;  // the status snapshot_ is shown with
   std::optional<HttpServer> server_;  // after what its callbacks use, before the encoder
   std::thread encoder_;
 };
