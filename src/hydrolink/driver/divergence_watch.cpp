@@ -46,24 +46,24 @@ void DivergenceWatch::start_energy_window(const World &world, const Energies &no
 DivergenceWatch::Energies DivergenceWatch::measure(const World &world) {
   const sph::FluidParticles &p = world.fluid.particles();
   const Vec3 g = world.fluid.model().gravity.cast<double>();
-  // In one pass: gravity's power (its work over the advection x += dt v is dt times it,
-  // exactly), the kinetic and the mechanical energy.
-  const Eigen::Vector4d sums = sph::deterministic_sum(p.size(), [&](std::size_t i) {
-    return Eigen::Vector4d(double(p.mass[i]) * g.dot(p.v[i].cast<double>()),
-                           kinetic_energy(p, i), sph::mechanical_energy(p, i, g),
-                           double(p.mass[i]));
-  });
-  Energies e{sums[1], sums[2], sums[0], 0.0, sums[3]};
   // The walls' work in pushing the fluid out by a particle radius, r times the integral of the
   // pressure over the walls: the particles with a boundary neighbour lie in two layers within
-  // the kernel's reach of a wall, each covering (2 r)^2 of it.
+  // the kernel's reach of a wall, each covering (2 r)^2 of it. Not before the first step, which
+  // finds the neighbours.
   const sph::Neighbors &n = world.fluid.neighbors();
-  if (n.boundary.particle_count() == p.size()) {
-    const double r = world.fluid.model().particle_radius;
-    e.wall_work = 2.0 * r * r * r * sph::deterministic_sum(p.size(), [&](std::size_t i) {
-      return n.boundary.of(i).empty() ? 0.0 : std::max(double(p.pressure[i]), 0.0);
-    });
-  }
+  const bool neighbours = n.boundary.particle_count() == p.size();
+  const double r = world.fluid.model().particle_radius;
+  // In one pass: gravity's power (its work over the advection x += dt v is dt times it,
+  // exactly), the kinetic and the mechanical energy, the mass and the pressure at the walls.
+  using Sums = Eigen::Matrix<double, 5, 1>;
+  const Sums sums = sph::deterministic_sum(p.size(), [&](std::size_t i) {
+    const bool at_wall = neighbours && !n.boundary.of(i).empty();
+    return (Sums() << double(p.mass[i]) * g.dot(p.v[i].cast<double>()), kinetic_energy(p, i),
+            sph::mechanical_energy(p, i, g), double(p.mass[i]),
+            at_wall ? std::max(double(p.pressure[i]), 0.0) : 0.0)
+        .finished();
+  });
+  Energies e{sums[1], sums[2], sums[0], 0.0, sums[3], 2.0 * r * r * r * sums[4]};
   // The bodies' work: the impulse each one exchanged with the fluid, times its velocity.
   const std::vector<sph::BoundaryImpulse> &impulses = world.fluid.boundary_impulses();
   for (std::size_t k = 0; k < world.exchange.links.size() && k + 1 < impulses.size(); ++k) {
