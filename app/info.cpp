@@ -138,9 +138,10 @@ void print_info(std::ostream &out, const driver::World &world) {
   fmt::print(out, "  output rate           {} frames/s\n", c.output.rate);
   for (const scene::FluidPhase &f : c.fluids) {
     fmt::print(out,
-               "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s, {} block(s), {} "
-               "shape(s), {} emitter(s), {} sink(s)\n",
-               f.name, f.density(), f.viscosity(), f.blocks.size(), f.shapes.size(),
+               "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s (at walls {}), {} "
+               "block(s), {} shape(s), {} emitter(s), {} sink(s)\n",
+               f.name, f.density(), f.viscosity(), f.boundary_viscosity(), f.blocks.size(),
+               f.shapes.size(),
                f.emitters.size(), f.sinks.size());
     for (const scene::Sink &s : f.sinks) {
       const auto t = s.pose.translation();

@@ -17,12 +17,17 @@ std::string cell(std::string_view text) {
   return std::regex_replace(std::string(text), std::regex(R"(\|)"), R"(\|)");
 }
 
+std::string default_cell(const Parameter &p) {
+  if (p.required()) return "*required*";
+  if (p.default_of) return fmt::format("`<{}>`'s", p.default_of->name);
+  return "`" + p.default_text() + "`";
+}
+
 void print_table(std::ostream &out, ParameterTable table) {
   fmt::print(out, "| Element | Unit | Default | Valid | Meaning |\n|---|---|---|---|---|\n");
   for (const Parameter &p : table)
-    fmt::print(out, "| `<{}>` | {} | {} | {} | {} |\n", p.name, cell(p.unit),
-               p.required() ? "*required*" : "`" + p.default_text() + "`", cell(p.valid_text()),
-               cell(p.doc));
+    fmt::print(out, "| `<{}>` | {} | {} | {} | {} |\n", p.name, cell(p.unit), default_cell(p),
+               cell(p.valid_text()), cell(p.doc));
 }
 
 }  // namespace

@@ -120,6 +120,7 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
       "      <fluid name=\"water\">\n"
       "        <density>998</density>\n"
       "        <viscosity>0</viscosity>\n"
+      "        <boundary_viscosity>0.02</boundary_viscosity>\n"
       "        <block><min>0 0 0</min><max>0.1 0.2 0.3</max></block>\n"
       "        <block><min>-1 -1 -1</min><max>-0.5 -0.5 -0.5</max></block>\n"
       "      </fluid>\n"
@@ -157,6 +158,7 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
   EXPECT_EQ(c.fluids[0].name, "water");
   EXPECT_DOUBLE_EQ(c.fluids[0].density(), 998.0);
   EXPECT_DOUBLE_EQ(c.fluids[0].viscosity(), 0.0);
+  EXPECT_DOUBLE_EQ(c.fluids[0].boundary_viscosity(), 0.02);
   ASSERT_EQ(c.fluids[0].blocks.size(), 2u);
   EXPECT_EQ(c.fluids[0].blocks[0].min, Vec3(0, 0, 0));
   EXPECT_EQ(c.fluids[0].blocks[0].max, Vec3(0.1, 0.2, 0.3));
@@ -166,6 +168,7 @@ TEST_F(LoadWorld, ReadsEveryPluginValue) {
   EXPECT_EQ(c.fluids[1].name, "oil");
   EXPECT_DOUBLE_EQ(c.fluids[1].density(), 900.0);
   EXPECT_DOUBLE_EQ(c.fluids[1].viscosity(), 1e-6);
+  EXPECT_DOUBLE_EQ(c.fluids[1].boundary_viscosity(), 1e-6);  // the fluid's own
   EXPECT_TRUE(c.static_collisions.empty());
   // The parameters of the implicit solvers, given for WCSPH.
   ASSERT_EQ(c.warnings.size(), 3u);
@@ -201,6 +204,7 @@ TEST_F(LoadWorld, AppliesDefaults) {
   ASSERT_EQ(c.fluids.size(), 1u);
   EXPECT_DOUBLE_EQ(c.fluids[0].density(), 1000.0);
   EXPECT_DOUBLE_EQ(c.fluids[0].viscosity(), 1e-6);
+  EXPECT_DOUBLE_EQ(c.fluids[0].boundary_viscosity(), 1e-6);
 }
 
 TEST_F(LoadWorld, ToleratesWhitespaceCommentsAndPlusSigns) {

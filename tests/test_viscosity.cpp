@@ -1,6 +1,7 @@
 // Viscosity: which method `auto` picks, a block of nu = 100 m^2/s that settles without its
 // energy ever growing, plane Couette flow under a plate, Taylor-Couette flow around a cylinder
-// that hydrolink::JointVelocity drives, and a viscous gravity current against Huppert (1982).
+// that hydrolink::JointVelocity drives, the walls' Navier slip under <boundary_viscosity>, and a
+// viscous gravity current against Huppert (1982).
 #include "body_worlds.hpp"
 #include "hydrolink/sph/forces/viscosity.hpp"
 #include "hydrolink/sph/kernel.hpp"
@@ -41,6 +42,32 @@ TEST(Viscosity, AutoPicksImplicitWhereTheExplicitTermWouldBeUnstable) {
     std::printf("  nu = %g m^2/s: %s\n", nu, v->describe().c_str());
     const bool implicit = v->describe().rfind("implicit", 0) == 0;
     EXPECT_EQ(implicit, nu > 3.2e-3) << v->describe();
+  }
+}
+
+// The wall term is a Laplacian too, so the explicit bound holds for its viscosity as well: water
+// held by walls of nu_b = 1e-2 goes implicit. A fluid without viscosity gets no force, unless its
+// walls have one.
+TEST(Viscosity, AutoReadsTheWallTermsViscosityToo) {
+  struct Case {
+    const char *material;
+    bool force, implicit;
+  };
+  const Case cases[] = {
+      {"<boundary_viscosity>1e-2</boundary_viscosity>", true, true},
+      {"<viscosity>0</viscosity>", false, false},
+      {"<viscosity>0</viscosity><boundary_viscosity>1e-3</boundary_viscosity>", true, false}};
+  for (const Case &c : cases) {
+    testing::TankSpec t;
+    t.fluids = fmt::format("<fluid name=\"water\">{}<block><min>0 0 0</min><max>0.05 0.05 "
+                           "0.05</max></block></fluid>",
+                           c.material);
+    auto world = driver::build_world(
+        testing::load_text_world(testing::tank_world(t, ""), "viscosity_walls_auto"));
+    const sph::Force *v = viscosity_of(*world);
+    std::printf("  %s: %s\n", c.material, v ? v->describe().c_str() : "no viscosity force");
+    ASSERT_EQ(v != nullptr, c.force) << c.material;
+    if (v) EXPECT_EQ(v->describe().rfind("implicit", 0) == 0, c.implicit) << v->describe();
   }
 }
 
@@ -105,6 +132,8 @@ struct Couette {
   double length = 0.05, width = 0.04, depth = 0.02;  // m
   double nu = 0.05, speed = 0.01;                    // m^2/s, m/s
   double radius = 0.00125;
+  std::string walls = "<wall_friction>no_slip</wall_friction>";  // plugin elements
+  std::string material;                                          // more <fluid> elements
 };
 
 std::string couette_world(const Couette &c) {
@@ -131,12 +160,12 @@ std::string couette_world(const Couette &c) {
       "      </plugin>\n"
       "    </model>\n"
       "    <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
-      "      <particle_radius>{6}</particle_radius><wall_friction>no_slip</wall_friction>\n"
-      "      <fluid name=\"oil\"><viscosity>{7}</viscosity><block><min>0 0 0</min>"
+      "      <particle_radius>{6}</particle_radius>{11}\n"
+      "      <fluid name=\"oil\"><viscosity>{7}</viscosity>{12}<block><min>0 0 0</min>"
       "<max>{8} {9} {10}</max></block></fluid>\n"
       "    </plugin>\n  </world>\n</sdf>\n",
       c.length / 2, c.width / 2, plate_x, plate_y, c.depth + 0.005, c.speed, c.radius, c.nu,
-      c.length, c.width, c.depth);
+      c.length, c.width, c.depth, c.walls, c.material);
 }
 
 struct Drag {
@@ -239,6 +268,51 @@ TEST(Viscosity, PlaneCouetteCarriesTheStressOfItsDiscreteLaplacian) {
   EXPECT_NEAR(stress / layer, factor, 0.05 * factor);
   // And the plate holds its speed within the proportional loop's T / kp.
   EXPECT_NEAR(u, shorter.speed, 0.05 * shorter.speed);
+}
+
+// <boundary_viscosity> nu_b sets how hard walls hold a fluid, here in the plane Couette layer
+// above with the default `plain` walls. Its wall term is a friction on the fluid near each wall,
+// proportional to nu_b and to the slip: a Navier partial-slip condition, whose slip length b
+// falls as 1 / nu_b. With both walls slipping, du/dz = U / (H' + 2 b), H' the layer's depth
+// between the planes where the walls hold it (a little under H: the walls' grip reaches into the
+// fluid). So H / (U / (du/dz)) is linear in 1 / nu_b: the runs at nu and 16 nu predict the one
+// at 4 nu. At nu_b = 0 the walls have no friction: the plate drags nothing and the layer stays
+// at rest. The run at nu leaves it at its default, the fluid's own viscosity.
+TEST(Viscosity, BoundaryViscosityIsTheWallsNavierSlip) {
+  const double ratios[] = {0.0, 1.0, 4.0, 16.0};  // nu_b / nu
+  double depth_over_gap[4];                      // U / (H du/dz) = (H' + 2 b) / H
+  Couette c;
+  c.walls = "";
+  const double mu_u_a_h = 1000.0 * c.nu * c.speed * c.length * c.width / c.depth;
+  for (int k = 0; k < 4; ++k) {
+    // At nu, the default.
+    c.material = ratios[k] == 1.0 ? ""
+                                  : fmt::format("<boundary_viscosity>{}</boundary_viscosity>",
+                                                ratios[k] * c.nu);
+    const Drag d = couette_drag(c, "couette_boundary_viscosity");
+    const double rate = d.shear_rate * c.depth / d.velocity;  // du/dz over U/H
+    std::printf("  nu_b = %g nu: drag on the plate %.5f N, on the floor %.5f N (mu U A / H %.5f "
+                "N); du/dz %.4f U/H\n",
+                ratios[k], d.plate, d.floor, mu_u_a_h, rate);
+    if (ratios[k] == 0.0) {
+      EXPECT_LT(std::abs(d.plate), 1e-3 * mu_u_a_h);
+      EXPECT_LT(std::abs(rate), 1e-3);
+      continue;
+    }
+    EXPECT_NEAR(d.floor, -d.plate, 0.01 * std::abs(d.plate));  // the wall term's reaction
+    depth_over_gap[k] = 1.0 / rate;
+  }
+  // Linear in 1 / nu_b through the runs at nu and 16 nu, at 4 nu:
+  const double per_inverse_nu = (depth_over_gap[1] - depth_over_gap[3]) / (1 - 1.0 / 16);
+  const double predicted = depth_over_gap[3] + per_inverse_nu * (1.0 / 4 - 1.0 / 16);
+  const double slip_at_nu = 0.5 * c.depth * per_inverse_nu;
+  std::printf("  (H' + 2 b) / H at nu_b = 4 nu: %.4f, Navier slip through nu and 16 nu: %.4f; "
+              "slip length b at nu_b = nu: %.2f mm\n",
+              depth_over_gap[2], predicted, 1e3 * slip_at_nu);
+  // More grip, less slip; and the slip length's 1 / nu_b within the discrete wall's 1 %.
+  EXPECT_GT(depth_over_gap[1], depth_over_gap[2] + 0.05);
+  EXPECT_GT(depth_over_gap[2], depth_over_gap[3] + 0.02);
+  EXPECT_NEAR(depth_over_gap[2], predicted, 0.01 * predicted);
 }
 
 // Taylor-Couette flow: the fluid between an inner cylinder (radius R1) that

@@ -36,6 +36,7 @@ std::string Range::interval() const {
 
 std::string Parameter::default_text() const {
   if (required()) return "";
+  if (default_of) return fmt::format("<{}>'s", default_of->name);
   if (kind == Kind::choice) return std::string(choices()[static_cast<std::size_t>(fallback)]);
   return format_number(fallback);
 }
@@ -74,8 +75,8 @@ void ParameterValues::set(std::string_view name, std::string choice) {
 }
 
 double ParameterValues::number(const Parameter &p) const {
-  const Value *v = find(p.name);
-  return v ? v->number : p.fallback;
+  if (const Value *v = find(p.name)) return v->number;
+  return p.default_of ? number(*p.default_of) : p.fallback;
 }
 
 std::string ParameterValues::choice(const Parameter &p) const {

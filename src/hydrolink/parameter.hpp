@@ -30,13 +30,17 @@ struct Parameter {
   std::string_view name;  // the SDF element
   std::string_view unit;  // as the file gives it ("m", "s", "%", "m/s"); empty: none
   double fallback;        // the default (a choice's: the index into choices()); NaN: required
+                          // unless default_of is set
   Range range;            // numbers and integers
   std::string_view doc;   // one line
   Kind kind = Kind::number;
   std::vector<std::string_view> (*choices)() = nullptr;  // the valid names of a choice
+  // A number whose default is another parameter's value in the same element (a fluid's
+  // <boundary_viscosity> is its <viscosity> unless given).
+  const Parameter *default_of = nullptr;
 
-  bool required() const { return std::isnan(fallback); }
-  std::string default_text() const;  // "0.005", "dfsph"; "" when required
+  bool required() const { return std::isnan(fallback) && default_of == nullptr; }
+  std::string default_text() const;  // "0.005", "dfsph", "<viscosity>'s"; "" when required
   std::string valid_text() const;    // "> 0", "integer ≥ 1", "`dfsph`, `wcsph`"
 };
 
@@ -49,7 +53,7 @@ class ParameterValues {
   void set(std::string_view name, double value);
   void set(std::string_view name, std::string choice);
   bool given(const Parameter &p) const { return find(p.name) != nullptr; }
-  double number(const Parameter &p) const;  // given or default
+  double number(const Parameter &p) const;  // given, or the default (default_of's value)
   std::string choice(const Parameter &p) const;
 
  private:

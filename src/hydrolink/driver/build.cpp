@@ -167,6 +167,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   sph::FluidModel model = sph::make_fluid_model(config.parameters, config.gravity.cast<float>());
   for (const scene::FluidPhase &f : config.fluids) {
     model.materials.push_back({static_cast<float>(f.density()), static_cast<float>(f.viscosity()),
+                               static_cast<float>(f.boundary_viscosity()),
                                static_cast<float>(f.surface_tension()),
                                static_cast<float>(f.vorticity())});
   }

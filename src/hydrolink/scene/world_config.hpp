@@ -183,6 +183,7 @@ struct FluidPhase {
 
   double density() const { return material.number(sph::kRestDensity); }           // kg/m^3
   double viscosity() const { return material.number(sph::kKinematicViscosity); }  // m^2/s
+  double boundary_viscosity() const { return material.number(sph::kBoundaryViscosity); }
   double surface_tension() const { return material.number(sph::kSurfaceTension); }  // N/m
   double vorticity() const { return material.number(sph::kVorticity); }  // m^2/s
 };

@@ -4,12 +4,25 @@
 
 #include "hydrolink/parameter.hpp"
 
+#include <limits>
+
 namespace hydrolink::sph {
 
 inline constexpr Parameter kRestDensity{"density", "kg/m³", 1000, kPositive, "Rest density."};
 inline constexpr Parameter kKinematicViscosity{
     "viscosity", "m²/s", 1e-6, kNonNegative,
     "Kinematic viscosity (water: 1e-6), applied by the viscosity force."};
+inline constexpr Parameter kBoundaryViscosity{
+    "boundary_viscosity",
+    "m²/s",
+    std::numeric_limits<double>::quiet_NaN(),
+    kNonNegative,
+    "Kinematic viscosity between this fluid and walls and bodies: the viscosity force's wall "
+    "term, and so its reaction on each body. 0: walls without friction. How hard a wall holds "
+    "the fluid at a given value is `<wall_friction>`.",
+    Parameter::Kind::number,
+    nullptr,
+    &kKinematicViscosity};
 inline constexpr Parameter kSurfaceTension{
     "surface_tension", "N/m", 0, kNonNegative,
     "Surface tension coefficient sigma (water: 0.0728). Read by the air drag, whose drops "
@@ -20,7 +33,7 @@ inline constexpr Parameter kVorticity{
     "2017): rotation the coarse fluid loses is kept and handed back. 0: off. Capped each step at "
     "the fluid's viscosity plus XSPH's, above which it would feed the flow (`info` shows the "
     "cap)."};
-inline constexpr Parameter kMaterialParameters[] = {kRestDensity, kKinematicViscosity,
-                                                    kSurfaceTension, kVorticity};
+inline constexpr Parameter kMaterialParameters[] = {
+    kRestDensity, kKinematicViscosity, kBoundaryViscosity, kSurfaceTension, kVorticity};
 
 }  // namespace hydrolink::sph

@@ -31,7 +31,8 @@ struct FluidModel {
   // driver::build_world.
   struct Material {
     float rest_density;     // kg/m^3
-    float viscosity;        // kinematic, m^2/s
+    float viscosity;           // kinematic, m^2/s
+    float boundary_viscosity;  // kinematic, m^2/s, of the viscosity's wall term
     float surface_tension;  // N/m
     float vorticity;        // vortex viscosity nu_t, m^2/s
   };

@@ -32,7 +32,7 @@ void ImplicitViscosity::build_rhs_and_preconditioner(const StepContext &ctx) {
                   (r * r.transpose());
     }
     Vec3f wall_velocity_term = Vec3f::Zero();
-    const float wall = wall_viscosity(p, i, wall_friction_);
+    const float wall = wall_viscosity(p, i, wall_nu_);
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
       const Vec3f r = xi - ctx.boundary.x[q.b];
       const float c = morris_coefficient(wall, r, eps, q.volume_grad_factor);
@@ -62,7 +62,7 @@ void ImplicitViscosity::multiply(const StepContext &ctx, const std::vector<Vec3f
             (vi - v[q.j]).dot(r)) *
            r;
     }
-    const float wall = wall_viscosity(p, i, wall_friction_);
+    const float wall = wall_viscosity(p, i, wall_nu_);
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
       const Vec3f r = xi - ctx.boundary.x[q.b];
       a += (morris_coefficient(wall, r, eps, q.volume_grad_factor) * vi.dot(r)) * r;

@@ -14,6 +14,7 @@
 #include "hydrolink/sph/step_context.hpp"
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 namespace hydrolink::sph {
@@ -26,9 +27,10 @@ struct ImplicitViscosityResult {
 
 class ImplicitViscosity {
  public:
-  ImplicitViscosity(float epsilon, float wall_friction, float tolerance, int max_iterations)
+  ImplicitViscosity(float epsilon, std::vector<float> wall_nu, float tolerance,
+                    int max_iterations)
       : epsilon_(epsilon),
-        wall_friction_(wall_friction),
+        wall_nu_(std::move(wall_nu)),
         tolerance_(tolerance),
         max_iterations_(max_iterations) {}
 
@@ -44,7 +46,7 @@ class ImplicitViscosity {
   void build_rhs_and_preconditioner(const StepContext &ctx);
 
   float epsilon_;        // 0.01 h^2
-  float wall_friction_;  // FluidModel::wall_friction
+  std::vector<float> wall_nu_;  // per fluid: the wall term's viscosity (wall_viscosity())
   float tolerance_;
   int max_iterations_;
   // Scratch of the solve: the predicted velocities, right-hand side, residual, preconditioned

@@ -8,6 +8,8 @@
 
 #include "hydrolink/sph/particles.hpp"
 
+#include <vector>
+
 namespace hydrolink::sph {
 
 inline constexpr float kDimensionFactor = 2.0f * (3 + 2);
@@ -28,10 +30,12 @@ inline float pair_viscosity(const FluidParticles &p, std::size_t i, std::size_t 
   return (0.5f * (p.viscosity[i] + p.viscosity[j])) / (0.5f * (p.density[i] + p.density[j]));
 }
 
-// nu_i / rho_i of the wall term: the boundary particle stands in for fluid of mass rho0_i V_b,
-// its grip scaled by FluidModel::wall_friction.
-inline float wall_viscosity(const FluidParticles &p, std::size_t i, float wall_friction) {
-  return wall_friction * p.viscosity[i] * p.rest_density[i] / p.density[i];
+// nu_i / rho_i of the wall term: the boundary particle stands in for fluid of mass rho0_i V_b
+// and viscosity wall_nu[phase], the fluid's <boundary_viscosity> times the <wall_friction>
+// scale.
+inline float wall_viscosity(const FluidParticles &p, std::size_t i,
+                            const std::vector<float> &wall_nu) {
+  return wall_nu[p.phase[i]] * p.rest_density[i] / p.density[i];
 }
 
 }  // namespace hydrolink::sph

@@ -18,20 +18,37 @@ float largest_time_step(const FluidModel &m) {
   return std::min(m.max_time_step, gravity_time_step(m));
 }
 
+// The scale <wall_friction> puts on the wall term.
+float wall_friction_scale(const FluidModel &m) {
+  return m.parameters.choice(Viscosity::kWallFriction) == "no_slip" ? m.no_slip_scale : 1.0f;
+}
+
+// Per fluid, the viscosity of the wall term: its <boundary_viscosity> times that scale.
+std::vector<float> wall_viscosities(const FluidModel &m) {
+  std::vector<float> nu;
+  for (const FluidModel::Material &material : m.materials)
+    nu.push_back(wall_friction_scale(m) * material.boundary_viscosity);
+  return nu;
+}
+
 }  // namespace
 
 std::vector<std::string_view> viscosity_method_names() { return {"auto", "explicit", "implicit"}; }
 std::vector<std::string_view> wall_friction_names() { return {"plain", "no_slip"}; }
 
 std::unique_ptr<Force> Viscosity::make(const FluidModel &model) {
-  float nu = 0.0f;
-  for (const FluidModel::Material &m : model.materials) nu = std::max(nu, m.viscosity);
+  // The explicit bound holds for the stiffer of the two terms: between particles, and at walls.
+  float fluid = 0.0f, wall = 0.0f;
+  for (const FluidModel::Material &m : model.materials) fluid = std::max(fluid, m.viscosity);
+  for (const float nu : wall_viscosities(model)) wall = std::max(wall, nu);
+  const float nu = std::max(fluid, wall);
   if (nu == 0.0f) return nullptr;
   const float dt = largest_time_step(model);
   const float number = nu * dt / (model.diameter() * model.diameter());
   const std::string method = model.parameters.choice(kMethod);
   const std::string figures =
-      fmt::format("nu dt / (2r)^2 = {:.3g} at nu = {:.3g} m^2/s, dt = {:.3g} s", number, nu, dt);
+      fmt::format("nu dt / (2r)^2 = {:.3g} at nu = {:.3g} m^2/s{}, dt = {:.3g} s", number, nu,
+                  wall > fluid ? " (the wall term's)" : "", dt);
   if (method == "auto") {
     const bool implicit = number > kExplicitLimit;
     return std::make_unique<Viscosity>(
@@ -49,13 +66,12 @@ std::unique_ptr<Force> Viscosity::make(const FluidModel &model) {
 Viscosity::Viscosity(const FluidModel &model, bool implicit, std::string reason)
     : Force(implicit ? 3 : 0),
       epsilon_(0.01f * model.support() * model.support()),
-      wall_friction_(model.parameters.choice(kWallFriction) == "no_slip" ? model.no_slip_scale
-                                                                         : 1.0f),
+      wall_nu_(wall_viscosities(model)),
       reason_(fmt::format("{}; wall term x {:.3g} ({} walls; no_slip: x {:.3g})", reason,
-                          wall_friction_, model.parameters.choice(kWallFriction),
+                          wall_friction_scale(model), model.parameters.choice(kWallFriction),
                           model.no_slip_scale)) {
   if (implicit)
-    implicit_.emplace(epsilon_, wall_friction_,
+    implicit_.emplace(epsilon_, wall_nu_,
                       static_cast<float>(model.parameters.number(kTolerance)),
                       static_cast<int>(model.parameters.number(kMaxIterations)));
 }
@@ -73,7 +89,7 @@ void Viscosity::apply(StepContext &ctx) {
     for (const FluidPair &q : ctx.neighbors.fluid.of(i))
       a += morris_term(pair_viscosity(p, i, q.j), vi - p.v[q.j], xi - p.x[q.j], eps,
                        q.mass_grad_factor);
-    const float wall = wall_viscosity(p, i, wall_friction_);
+    const float wall = wall_viscosity(p, i, wall_nu_);
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i))
       a += morris_term(wall, vi - ctx.boundary.velocity[q.b], xi - ctx.boundary.x[q.b], eps,
                        q.volume_grad_factor);
@@ -102,7 +118,7 @@ void Viscosity::add_boundary_reaction(const StepContext &ctx,
     const Vec3f r = p.x[i] - ctx.boundary.x[q.b];
     const Vec3f dv = seen_velocity_[i] - ctx.boundary.velocity[q.b];
     return (p.mass[i] * ctx.dt * kDimensionFactor) *
-           morris_term(wall_viscosity(p, i, wall_friction_), dv, r, epsilon_, q.volume_grad_factor);
+           morris_term(wall_viscosity(p, i, wall_nu_), dv, r, epsilon_, q.volume_grad_factor);
   });
 }
 

@@ -5,14 +5,16 @@
 // Computer Graphics"):
 //   a_i = 2 (d + 2) sum_j nu_ij (m_j / rho_ij) (v_ij . x_ij) / (|x_ij|^2 + 0.01 h^2) grad W_ij
 // with nu_ij and rho_ij the pair means, which makes the pair forces equal and opposite. Walls
-// enter with their boundary particles (their wall's velocity, mass rho0_i V_b), scaled by
-// <wall_friction>: `plain` 1, `no_slip` the scale of boundary/wall_friction.hpp. The kinematic
-// viscosity nu_i is each fluid's <viscosity> (its material).
+// enter with their boundary particles (their wall's velocity, mass rho0_i V_b) and the fluid's
+// <boundary_viscosity> (by default its <viscosity>), scaled by <wall_friction>: `plain` 1,
+// `no_slip` the scale of boundary/wall_friction.hpp. The kinematic viscosity nu_i is each
+// fluid's <viscosity> (its material).
 //
 // Two ways to integrate it, one for the whole world (a pair between two fluids must see one
 // method for its forces to stay equal and opposite):
 //  - explicit: the acceleration above, added before the time step is chosen. Stable while
-//    nu dt / (2r)^2 stays below about 0.125 (Morris et al. 1997, eq. (30) with h = 2r);
+//    nu dt / (2r)^2 stays below about 0.125 (Morris et al. 1997, eq. (30) with h = 2r), nu
+//    the larger of the fluid's and its wall term's;
 //  - implicit: after the velocity prediction, the new velocities solved from the same
 //    Laplacian (implicit_viscosity.hpp, Weiler et al. 2018), stable at any viscosity.
 // `auto` picks implicit when the explicit term would be unstable at the largest step the time
@@ -33,7 +35,8 @@ class Viscosity final : public Force {
  public:
   static constexpr std::string_view kName = "viscosity";
   static constexpr std::string_view kDoc =
-      "Morris et al. (1997) viscosity with each fluid's `<viscosity>`; on when a fluid has one. "
+      "Morris et al. (1997) viscosity with each fluid's `<viscosity>` and "
+      "`<boundary_viscosity>`; on when a fluid has either. "
       "Explicit, or implicit after Weiler et al. (2018).";
   static constexpr Parameter kMethod{
       "viscosity_method",
@@ -41,7 +44,8 @@ class Viscosity final : public Force {
       0,
       {},
       "`explicit`, `implicit` (Weiler et al. 2018), or `auto`: implicit when nu dt / (2r)^2 "
-      "would exceed 0.125 at the largest time step; `info` says which and why.",
+      "would exceed 0.125 at the largest time step (nu: the largest viscosity or wall term's "
+      "viscosity of any fluid); `info` says which and why.",
       Parameter::Kind::choice,
       &viscosity_method_names};
   static constexpr Parameter kTolerance{
@@ -86,7 +90,7 @@ class Viscosity final : public Force {
 
  private:
   float epsilon_;        // 0.01 h^2 keeps the term finite for coincident particles
-  float wall_friction_;  // FluidModel::wall_friction
+  std::vector<float> wall_nu_;  // per fluid: the wall term's viscosity (wall_viscosity())
   std::string reason_;   // which method, and why
   std::optional<ImplicitViscosity> implicit_;
   std::vector<Vec3f> seen_velocity_;  // the velocities of this step's wall term
