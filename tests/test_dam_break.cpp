@@ -1,6 +1,6 @@
 // Martin & Moyce (1952) dam break: the surge front along the floor against the experiment in
 // tests/data/dam_break_surge_front.csv (its source in its header), within 10 % at every point
-// with T <= 3, for DFSPH and IISPH.
+// with T <= 3, for DFSPH and IISPH, and for DFSPH with no-slip walls.
 #include "validation_support.hpp"
 
 #include <gtest/gtest.h>
@@ -42,9 +42,12 @@ double interpolate(const std::vector<Point> &curve, double T) {
   return curve.back().Z;
 }
 
-void expect_front_follows_martin_moyce(const char *solver) {
+// `label` names the printout and the CSV; `wall_friction` is the plugin's <wall_friction>.
+void expect_front_follows_martin_moyce(const char *solver, const char *label,
+                                       const char *wall_friction = "plain") {
   scene::WorldConfig config = testing::test_world("martin_moyce.sdf");
   config.parameters.set("solver", solver);
+  config.parameters.set("wall_friction", wall_friction);
   const double a = config.fluids[0].blocks[0].max.x() - config.fluids[0].blocks[0].min.x();
   const double back_wall = config.fluids[0].blocks[0].min.x();
   const double time_scale = std::sqrt(2.0 * config.gravity.norm() / a);  // T = t sqrt(2 g / a)
@@ -59,14 +62,14 @@ void expect_front_follows_martin_moyce(const char *solver) {
   };
   testing::run_in_memory(*world, 3.2 / time_scale, observe);
 
-  std::ofstream csv(std::string("dam_break_front_") + solver + ".csv");
+  std::ofstream csv(std::string("dam_break_front_") + label + ".csv");
   csv << "T,Z\n";
   for (const Point &p : simulated) csv << p.T << "," << p.Z << "\n";
   int checked = 0;
   for (const Point &e : experiment()) {
     if (e.T > 3.0) continue;
     const double z = interpolate(simulated, e.T);
-    std::printf("  %s, T = %.3f: front Z = %.3f, experiment %.3f, error %+.1f %%\n", solver, e.T,
+    std::printf("  %s, T = %.3f: front Z = %.3f, experiment %.3f, error %+.1f %%\n", label, e.T,
                 z, e.Z, 100.0 * (z - e.Z) / e.Z);
     EXPECT_NEAR(z, e.Z, 0.1 * e.Z) << "T = " << e.T;
     ++checked;
@@ -74,9 +77,19 @@ void expect_front_follows_martin_moyce(const char *solver) {
   EXPECT_GE(checked, 4);
 }
 
-TEST(DamBreak, SurgeFrontFollowsMartinMoyce) { expect_front_follows_martin_moyce("dfsph"); }
+TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
+  expect_front_follows_martin_moyce("dfsph", "dfsph");
+}
 
-TEST(DamBreak, IisphSurgeFrontFollowsMartinMoyce) { expect_front_follows_martin_moyce("iisph"); }
+TEST(DamBreak, IisphSurgeFrontFollowsMartinMoyce) {
+  expect_front_follows_martin_moyce("iisph", "iisph");
+}
+
+// No-slip walls at water's own viscosity: the walls' stress is far too small at this resolution
+// to slow the front (docs/validation.md, "Dam break"), which stays within the same bound.
+TEST(DamBreak, NoSlipSurgeFrontFollowsMartinMoyce) {
+  expect_front_follows_martin_moyce("dfsph", "dfsph_no_slip", "no_slip");
+}
 
 }  // namespace
 }  // namespace hydrolink
