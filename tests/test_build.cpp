@@ -1,5 +1,6 @@
 // Building a world from its config: the fluid lattice starts at rest density, lattice points
-// inside static collisions are removed, and infinite planes are sampled where the fluid goes.
+// inside static collisions are removed, a thin floor holds the fluid as a thick one does, and
+// infinite planes are sampled where the fluid goes.
 #include "validation_support.hpp"
 
 #include <gtest/gtest.h>
@@ -36,6 +37,47 @@ TEST(Build, LatticeStartsAtRestDensity) {
     std::printf("  %s: largest interior density deviation %.2e\n",
                 std::string(kernel).c_str(), worst);
     EXPECT_LT(worst, 1e-5);
+  }
+}
+
+// The density of the fluid's bottom layer (its middle) over a floor `thickness` thick.
+double bottom_layer_density(const char *kernel, double thickness, std::size_t *floor_particles) {
+  scene::WorldConfig c = open_block(kernel);
+  scene::Collision floor;
+  floor.name = "floor";
+  floor.pose.translation() = Eigen::Vector3d(0.1, 0.1, -0.5 * thickness);
+  floor.shape = scene::Box{{0.3, 0.3, thickness}};
+  c.static_collisions.push_back(floor);
+  auto world = driver::build_world(c);
+  world->step(1e-9);  // computes densities, moves nothing
+  *floor_particles = world->boundary.walls().count_of(0);
+  const auto &p = world->fluid.particles();
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.x[i].z() < 0.02f && (p.x[i].head<2>().array() - 0.1f).abs().maxCoeff() < 0.05f)
+      sum += p.density[i], ++n;
+  return sum / n;
+}
+
+// A floor thinner than about three wall offsets is one sheet of boundary particles at its
+// mid-plane (boundary/sampling.hpp), with volumes scaled for the sheet's depth: the fluid on it
+// reads what it reads on a thick floor. Without the sheet, the two layers of a floor half a
+// support thick lie within the fluid's support and it reads heavy (+6.6 % at r = 5 mm), and a
+// tank of such walls blew up in its first step.
+TEST(Build, AThinFloorHoldsTheFluidAsAThickOneDoes) {
+  for (const std::string_view kernel : sph::kernel_names()) {
+    const std::string k(kernel);
+    std::size_t thick_count = 0, count = 0;
+    const double thick = bottom_layer_density(k.c_str(), 0.08, &thick_count);
+    for (const double supports : {0.5, 0.75}) {
+      const double rho = bottom_layer_density(k.c_str(), supports * 0.04, &count);
+      std::printf("  %s: bottom layer %.2f kg/m^3 on a floor %.2f supports thick (%zu boundary "
+                  "particles), %.2f on one of 2 (%zu)\n",
+                  k.c_str(), rho, supports, count, thick, thick_count);
+      EXPECT_NEAR(rho, thick, 0.005 * thick) << k << ", " << supports << " supports";
+      EXPECT_LT(count, thick_count / 2 + 1);  // one sheet, not two layers
+    }
   }
 }
 

@@ -1,13 +1,14 @@
 // Stability matrix (issue 17): still tanks of water at every particle size a user may pick, two
-// tank shapes, walls one and two kernel supports thick, both pressure solvers, at the default
+// tank shapes, walls from half a kernel support to two thick, every pressure solver, at the default
 // max_time_step and at a far larger one (the gravity bound of the time step must hold it). Each
 // must stay stable and inside: no divergence check trips, no particle gets more than a radius
 // into a wall, the mean density error stays within the solver's tolerance, and after settling no
 // particle is faster than free fall over the water's depth, sqrt(2 g H) (a blow-up passes it at
 // once). Not asserted, because it does not hold yet: that the water is at rest. The rms speed
 // after 0.3 s, printed, is 0.04-0.2 m/s: the fluid creeps along the tank's edges, where single
-// Akinci layers read light (docs/reliability.md). Walls half a support thick blow up in the
-// first step (the energy check catches it); they are left out until that is fixed.
+// Akinci layers read light (docs/reliability.md). Walls thinner than about three wall offsets
+// are sampled as one sheet (boundary/sampling.hpp); WCSPH leaks through sheets half a support
+// thick at the tank's bottom corners, so its thin walls here are 0.6 and 0.75 supports.
 // And a dam break at each radius, every parameter at its default: a column of water at the end
 // of a long closed tank collapses, runs up the far wall to the lid and back, and stays inside.
 // And a slow blow-up that only the divergence watch's energy budget catches.
@@ -121,7 +122,17 @@ INSTANTIATE_TEST_SUITE_P(
         Case{0.025, 30, 6, 16, 1, "wcsph", 1.0},
         // IISPH at the smallest and largest radius.
         Case{0.0025, 30, 6, 16, 1, "iisph", 0},
-        Case{0.025, 16, 12, 16, 2, "iisph", 1.0}),
+        Case{0.025, 16, 12, 16, 2, "iisph", 1.0},
+        // Thin walls, one sheet each: half a support at every radius, three quarters.
+        Case{0.0025, 30, 6, 16, 0.5, "dfsph", 0},
+        Case{0.005, 16, 12, 16, 0.5, "dfsph", 0},
+        Case{0.01, 30, 6, 16, 0.5, "dfsph", 0},
+        Case{0.025, 16, 12, 16, 0.5, "dfsph", 0},
+        Case{0.0025, 16, 12, 16, 0.75, "dfsph", 0},
+        Case{0.025, 16, 12, 16, 0.75, "dfsph", 0},
+        Case{0.01, 16, 12, 16, 0.5, "iisph", 0},
+        Case{0.01, 16, 12, 16, 0.6, "wcsph", 0},
+        Case{0.025, 16, 12, 16, 0.75, "wcsph", 1.0}),
     [](const ::testing::TestParamInfo<Case> &info) {
       std::string n = name(info.param);
       std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(ch); }, '_');

@@ -30,14 +30,20 @@ MovingBoundary::MovingBoundary(const std::vector<scene::Link> &links, double par
   const double offset = wall_offset(kernel, particle_diameter, spacing);
   for (std::size_t k = 0; k < links.size(); ++k) {
     const std::size_t first = local_x_.size();
-    for (const scene::Collision &c : links[k].collisions)
-      for (const Vec3 &p : sample_surface(erode(c.shape, offset), spacing))
+    std::vector<double> scale;  // sheet_volume_scale() of each particle's collision
+    for (const scene::Collision &c : links[k].collisions) {
+      const double s = sheet_volume_scale(c.shape, offset, kernel, particle_diameter, spacing);
+      for (const Vec3 &p : sample_surface(erode(c.shape, offset), spacing)) {
         local_x_.push_back((c.pose * p).cast<float>());
+        scale.push_back(s);
+      }
+    }
     count_[k] = local_x_.size() - first;
     local_link_.resize(local_x_.size(), static_cast<std::uint16_t>(k));
     const std::vector<float> v =
         link_volumes(std::span<const Vec3f>(local_x_).subspan(first), kernel);
-    local_volume_.insert(local_volume_.end(), v.begin(), v.end());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      local_volume_.push_back(scale[i] == 1.0 ? v[i] : static_cast<float>(v[i] * scale[i]));
   }
 }
 

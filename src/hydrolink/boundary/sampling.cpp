@@ -1,7 +1,10 @@
 #include "hydrolink/boundary/sampling.hpp"
 
+#include "hydrolink/boundary/wall_offset.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 
@@ -49,18 +52,18 @@ void add_rings_along_z(std::vector<Vec3> &out, double radius, double length, dou
   for (int k = 0; k <= nz; ++k) add_ring(out, radius, -0.5 * length + length * k / nz, spacing);
 }
 
+// A box of zero size along an axis (a wall the erosion collapsed, below) is one sheet there.
 std::vector<Vec3> sample(const scene::Box &box, double spacing) {
   std::vector<Vec3> out;
-  const int nx = intervals(box.size.x(), spacing), ny = intervals(box.size.y(), spacing),
-            nz = intervals(box.size.z(), spacing);
-  for (int i = 0; i <= nx; ++i)
-    for (int j = 0; j <= ny; ++j)
-      for (int k = 0; k <= nz; ++k) {
-        const bool on_surface = i == 0 || i == nx || j == 0 || j == ny || k == 0 || k == nz;
-        if (!on_surface) continue;
-        out.emplace_back(box.size.x() * (double(i) / nx - 0.5),
-                         box.size.y() * (double(j) / ny - 0.5),
-                         box.size.z() * (double(k) / nz - 0.5));
+  Eigen::Vector3i n;
+  for (int a = 0; a < 3; ++a) n[a] = box.size[a] > 0.0 ? intervals(box.size[a], spacing) : 0;
+  const auto at = [&](int a, int i) { return n[a] ? box.size[a] * (double(i) / n[a] - 0.5) : 0.0; };
+  for (int i = 0; i <= n.x(); ++i)
+    for (int j = 0; j <= n.y(); ++j)
+      for (int k = 0; k <= n.z(); ++k) {
+        const bool on_surface =
+            i == 0 || i == n.x() || j == 0 || j == n.y() || k == 0 || k == n.z();
+        if (on_surface) out.emplace_back(at(0, i), at(1, j), at(2, k));
       }
   return out;
 }
@@ -128,8 +131,24 @@ double distance(const scene::Plane &plane, const Vec3 &p) { return plane.normal.
 
 double shrink(double x, double by) { return std::max(0.0, x - by); }
 
+// A box left thinner than t along an axis collapses to its mid-plane there: its two layers
+// would both lie within the support of the fluid beside either face, which would read heavy
+// and be thrown off the wall (docs/reliability.md, "Thin walls"); one sheet holds the fluid as
+// one face does.
+bool collapses(double x, double t) { return x - 2.0 * t < t; }
+// Half the thickness of the thinnest axis that collapses; infinite when none does.
+double sheet_depth(const scene::Box &b, double t) {
+  double half = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+    if (collapses(b.size[a], t)) half = std::min(half, 0.5 * b.size[a]);
+  return half;
+}
+// A sheet's edges lie no further inside the box's edges than the sheet lies below its faces:
+// the thinnest walls are eroded by half their thickness on every side.
 scene::Shape eroded(const scene::Box &b, double t) {
-  return scene::Box{b.size.unaryExpr([&](double x) { return shrink(x, 2.0 * t); })};
+  const double edge = std::min(t, sheet_depth(b, t));
+  return scene::Box{
+      b.size.unaryExpr([&](double x) { return collapses(x, t) ? 0.0 : x - 2.0 * edge; })};
 }
 scene::Shape eroded(const scene::Sphere &s, double t) { return scene::Sphere{shrink(s.radius, t)}; }
 scene::Shape eroded(const scene::Cylinder &c, double t) {
@@ -151,6 +170,16 @@ scene::Shape eroded(const scene::Mesh &m, double t) {
 
 scene::Shape erode(const scene::Shape &shape, double depth) {
   return std::visit([&](const auto &s) { return eroded(s, depth); }, shape);
+}
+
+double sheet_volume_scale(const scene::Shape &shape, double depth, const sph::AnyKernel &kernel,
+                          double diameter, double spacing) {
+  const auto *box = std::get_if<scene::Box>(&shape);
+  if (!box) return 1.0;
+  const double half = sheet_depth(*box, depth);
+  if (!std::isfinite(half)) return 1.0;
+  const double r = 0.5 * diameter;  // the fluid's first layer: r beyond the face
+  return layer_weight(kernel, spacing, depth + r) / layer_weight(kernel, spacing, half + r);
 }
 
 std::vector<Vec3> sample_surface(const scene::Shape &shape, double spacing) {

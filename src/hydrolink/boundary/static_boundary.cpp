@@ -68,7 +68,8 @@ StaticBoundary::StaticBoundary(const std::vector<scene::Collision> &collisions,
       x_.push_back((c.pose * p).cast<float>());
       ++count_[k];
     }
-    layers_.push_back({layer, ShapeDistance(*layer), c.pose.inverse()});
+    layers_.push_back({layer, ShapeDistance(*layer), c.pose.inverse(),
+                       sheet_volume_scale(c.shape, offset_, kernel, particle_diameter, spacing)});
   }
   rebuild();
 }
@@ -94,8 +95,10 @@ std::vector<Vec3f> StaticBoundary::normals() const {
         const Vec3 e = h * Vec3::Unit(a);
         g[a] = layer.distance(p + e) - layer.distance(p - e);
       }
+      // |g| is 2 h on a face; on a sheet (a collapsed wall, both sides at once) it is round-off,
+      // and the sheet has no normal.
       const Vec3 world = layer.to_local.linear().transpose() * g;
-      n[b] = world.norm() > 0.0 ? Vec3f(world.normalized().cast<float>()) : Vec3f::Zero();
+      n[b] = world.norm() > h ? Vec3f(world.normalized().cast<float>()) : Vec3f::Zero();
     }
   }
   return n;
@@ -169,6 +172,18 @@ void StaticBoundary::rebuild() {
   x_.swap(x);
   grid_.index(x_);
   volume_ = boundary_volumes(x_, grid_, kernel_, normals());
+  scale_sheet_volumes();
+}
+
+void StaticBoundary::scale_sheet_volumes() {
+  for (const Layer &layer : layers_) {
+    if (layer.volume_scale == 1.0) continue;
+    const double on = 1e-3 * spacing_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < x_.size(); ++b)
+      if (std::abs(layer.distance(layer.to_local * x_[b].cast<double>(), on)) < on)
+        volume_[b] = static_cast<float>(volume_[b] * layer.volume_scale);
+  }
 }
 
 }  // namespace hydrolink::boundary

@@ -61,11 +61,14 @@ class StaticBoundary {
     std::shared_ptr<const scene::Shape> shape;  // in the collision frame
     ShapeDistance distance;
     Eigen::Isometry3d to_local;
+    double volume_scale;  // sheet_volume_scale(): 1 unless the erosion collapsed a thin box
   };
   void add_tile(PlaneTiles &plane, std::int64_t tu, std::int64_t tv);
   void rebuild();  // sorts by cell, recomputes Akinci volumes, indexes the grid
   // Outward unit normal of the layer each particle lies on (zero where it has none).
   std::vector<Vec3f> normals() const;
+  // Scales the volumes of the particles on collapsed sheets (Layer::volume_scale).
+  void scale_sheet_volumes();
 
   double spacing_, offset_;
   sph::AnyKernel kernel_;

@@ -4,6 +4,21 @@
 
 namespace hydrolink::boundary {
 
+double layer_weight(const sph::AnyKernel &kernel, double s, double z) {
+  return std::visit(
+      [&](const auto &k) {
+        const int nb = static_cast<int>(std::ceil(k.support() / s));
+        double sum = 0.0;
+        for (int i = -nb; i <= nb; ++i)
+          for (int j = -nb; j <= nb; ++j) {
+            const double x = i * s, y = j * s;
+            sum += k.value(static_cast<float>(std::sqrt(x * x + y * y + z * z)));
+          }
+        return sum;
+      },
+      kernel);
+}
+
 double wall_offset(const sph::AnyKernel &kernel, double d, double s) {
   return std::visit(
       [&](const auto &k) {
@@ -11,7 +26,7 @@ double wall_offset(const sph::AnyKernel &kernel, double d, double s) {
         auto w = [&](double x, double y, double z) {
           return static_cast<double>(k.value(static_cast<float>(std::sqrt(x * x + y * y + z * z))));
         };
-        const int nf = static_cast<int>(std::ceil(h / d)), nb = static_cast<int>(std::ceil(h / s));
+        const int nf = static_cast<int>(std::ceil(h / d));
         // Fluid half-lattice seen from a particle of its first layer, in units of rho0, with the
         // particle volume that makes the full lattice exactly rest density (see fill_blocks).
         double fluid = 0.0;
@@ -19,12 +34,7 @@ double wall_offset(const sph::AnyKernel &kernel, double d, double s) {
           for (int j = -nf; j <= nf; ++j)
             for (int l = 0; l <= nf; ++l) fluid += w(i * d, j * d, l * d);
         fluid /= sph::lattice_sum(k, d);
-        auto layer = [&](double z) {  // sum of W over the boundary lattice at height z
-          double sum = 0.0;
-          for (int i = -nb; i <= nb; ++i)
-            for (int j = -nb; j <= nb; ++j) sum += w(i * s, j * s, z);
-          return sum;
-        };
+        auto layer = [&](double z) { return layer_weight(kernel, s, z); };
         const double volume = 1.0 / layer(0.0);
         // rho(z) decreases with z: bisect for rho(z0) = 1 on [0, h].
         double lo = 0.0, hi = h;

@@ -15,4 +15,7 @@ namespace hydrolink::boundary {
 // a cubic fluid lattice of spacing `diameter` above a square boundary lattice of spacing `spacing`.
 double wall_offset(const sph::AnyKernel &kernel, double diameter, double spacing);
 
+// Sum of W over a square boundary lattice of spacing `spacing`, seen from a height z above it.
+double layer_weight(const sph::AnyKernel &kernel, double spacing, double z);
+
 }  // namespace hydrolink::boundary
