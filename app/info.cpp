@@ -141,8 +141,7 @@ void print_info(std::ostream &out, const driver::World &world) {
                "fluid '{}'              density {} kg/m^3, viscosity {} m^2/s (at walls {}), {} "
                "block(s), {} shape(s), {} emitter(s), {} sink(s)\n",
                f.name, f.density(), f.viscosity(), f.boundary_viscosity(), f.blocks.size(),
-               f.shapes.size(),
-               f.emitters.size(), f.sinks.size());
+               f.shapes.size(), f.emitters.size(), f.sinks.size());
     for (const scene::Sink &s : f.sinks) {
       const auto t = s.pose.translation();
       fmt::print(out, "  sink: box {} x {} x {} m at ({:.4g}, {:.4g}, {:.4g})\n", s.size.x(),
