@@ -5,8 +5,8 @@
 // into a wall, the mean density error stays within the solver's tolerance, and after settling no
 // particle is faster than free fall over the water's depth, sqrt(2 g H) (a blow-up passes it at
 // once). Not asserted, because it does not hold yet: that the water is at rest. The rms speed
-// after 0.3 s, printed, is 0.04-0.2 m/s: the fluid creeps along the tank's edges, where single
-// Akinci layers read light (docs/reliability.md). Walls thinner than about three wall offsets
+// after 0.3 s, printed, is 0.04-0.2 m/s, over the whole tank: the density solve stops on the
+// mean compression, and its per-step error keeps the water moving (docs/reliability.md). Walls thinner than about three wall offsets
 // are sampled as one sheet (boundary/sampling.hpp); WCSPH leaks through sheets half a support
 // thick at the tank's bottom corners, so its thin walls here are 0.6 and 0.75 supports.
 // And a dam break at each radius, every parameter at its default: a column of water at the end
