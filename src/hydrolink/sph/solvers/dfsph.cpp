@@ -8,11 +8,14 @@ enum StateArray : std::size_t { kWarmDensity, kWarmDivergence, kStateArrays };
 
 }  // namespace
 
+std::vector<std::string_view> density_method_names() { return {"jacobi", "cg"}; }
+
 Dfsph::Dfsph(const FluidModel &model, const FluidParticles &)
     : JacobiSolver(kStateArrays, model),
       max_density_error_(static_cast<float>(model.parameters.number(kMaxDensityError) / 100.0)),
       max_divergence_error_(
-          static_cast<float>(model.parameters.number(kMaxDivergenceError) / 100.0)) {}
+          static_cast<float>(model.parameters.number(kMaxDivergenceError) / 100.0)),
+      conjugate_gradient_(model.parameters.choice(kDensityMethod) == "cg") {}
 
 void Dfsph::correct_divergence(StepContext &ctx) {
   compute_diagonal(ctx);  // alpha_i
@@ -36,7 +39,8 @@ void Dfsph::correct_density(StepContext &ctx) {
     return p.density[i] + dt * density_rate(ctx, i, ratio) - p.rest_density[i];
   };
   std::vector<float> &density = state(kWarmDensity, p.size());
-  const Result r = iterate(ctx, {density, 1.0f, 2, max_density_error_, dt}, residual);
+  const Result r =
+      iterate(ctx, {density, 1.0f, 2, max_density_error_, dt, conjugate_gradient_}, residual);
   ctx.stats.density_iterations = r.iterations;
   ctx.stats.density_error = r.error;
   ctx.stats.density_converged = r.converged;

@@ -10,16 +10,20 @@
 //   density solve:    beta_i += w (rho*_i - rho0_i) alpha_i / dt^2 with the predicted density
 //             rho*_i = rho_i + dt Drho_i/Dt, until the mean compression is below
 //             max_density_error
-// with the relaxed, projected Jacobi iterations of jacobi.hpp. Both solves start from the
-// previous step's whole stiffness (the papers' warm start). As in the authors' SPlisHSPlasH, a
-// particle with fewer than 20 neighbours (free surface) takes no part in the divergence solve:
-// its kernel sum is incomplete, and it would otherwise be pulled into the fluid. The physical
-// pressure is p = (beta_density + beta_divergence) rho^2.
+// with the relaxed, projected Jacobi iterations of jacobi.hpp, or for the density solve its
+// conjugate gradient (<density_method>cg; worlds whose particles have more than one mass keep
+// Jacobi). Both solves start from the previous step's whole stiffness (the papers' warm
+// start). As in the authors' SPlisHSPlasH, a particle with fewer than 20 neighbours (free
+// surface) takes no part in the divergence solve: its kernel sum is incomplete, and it would
+// otherwise be pulled into the fluid. The physical pressure is
+// p = (beta_density + beta_divergence) rho^2.
 #pragma once
 
 #include "hydrolink/sph/solvers/jacobi.hpp"
 
 namespace hydrolink::sph {
+
+std::vector<std::string_view> density_method_names();
 
 class Dfsph final : public JacobiSolver {
  public:
@@ -30,7 +34,18 @@ class Dfsph final : public JacobiSolver {
   static constexpr Parameter kMaxDivergenceError{
       "max_divergence_error", "%", 0.1, kPositive,
       "Divergence solve tolerance: average compression rate over all particles, per time step."};
-  static constexpr Parameter kTable[] = {kMaxDensityError, kMaxDivergenceError, kMaxIterations};
+  static constexpr Parameter kDensityMethod{
+      "density_method",
+      "",
+      0,
+      {},
+      "How the density solve iterates: `jacobi` (relaxed Jacobi), or `cg` (conjugate gradient "
+      "on the particles with pressure; fewer iterations, and a still tank moves less: "
+      "docs/reliability.md). `cg` needs one particle mass: worlds with several keep `jacobi`.",
+      Parameter::Kind::choice,
+      &density_method_names};
+  static constexpr Parameter kTable[] = {kMaxDensityError, kMaxDivergenceError, kMaxIterations,
+                                         kDensityMethod};
 
   Dfsph(const FluidModel &model, const FluidParticles &particles);
   std::string_view name() const override { return kName; }
@@ -40,6 +55,7 @@ class Dfsph final : public JacobiSolver {
   void correct_density(StepContext &ctx) override;
 
   float max_density_error_, max_divergence_error_;  // fractions
+  bool conjugate_gradient_;                         // <density_method>cg
 };
 
 }  // namespace hydrolink::sph

@@ -11,12 +11,28 @@
 // converge; w = 0.5 is the relaxed Jacobi factor of IISPH (Ihmsen et al. 2014, "Implicit
 // incompressible SPH", IEEE TVCG 20(3)). (With increments clamped at zero instead, a whole warm
 // start re-applies old collision impulses and the dam break blows up.)
+//
+// DFSPH's density solve can iterate by a preconditioned conjugate gradient instead
+// (<density_method>cg, iterate_cg): the map from a stiffness increment d to the drop of the
+// residual it causes,
+//   A d = -dt Drho/Dt(dv),
+//   dv_i = -dt (sum_j (d_i + d_j) m_j grad W_ij + rho0_i d_i sum_b V_b grad W_ib),
+// is symmetric positive semi-definite when all particles have one mass (the density rate is the
+// adjoint of the pressure term), so CG applies, with diagonal_ / dt^2 as its preconditioner. The
+// particles that carry stiffness or are compressed take part. CG takes whole steps, which may
+// drive a particle's stiffness below zero; when it converges, such stiffness is let go (set to
+// 0), the velocities and residuals are brought up to date, and CG starts again from there, at
+// most kProjections times, so beta >= 0 holds on exit. A particle that a step compresses joins
+// in with its direction started afresh. Measured in a still tank (r = 5 mm, 16 diameters deep;
+// docs/reliability.md): 9 iterations per step instead of Jacobi's 15, and half the motion.
 #pragma once
 
 #include "hydrolink/sph/mass_ratio.hpp"
+#include "hydrolink/sph/parallel.hpp"
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hydrolink::sph {
 
@@ -40,6 +56,7 @@ class JacobiSolver : public PressureSolver {
     int min_iterations;
     float tolerance;  // mean compression, fraction of rest density
     float dt;
+    bool conjugate_gradient = false;  // iterate_cg; only with equal masses
   };
   struct Result {
     int iterations = 0;
@@ -67,10 +84,24 @@ class JacobiSolver : public PressureSolver {
  private:
   template <class Residual, class MassRatio>
   Result iterate(StepContext &ctx, const Solve &solve, Residual &residual, MassRatio ratio);
+  template <class Residual>
+  Result iterate_cg(StepContext &ctx, const Solve &solve, Residual &residual);
+  // Scales the warm start, and drops it for free-surface particles that are not compressed.
+  template <class Residual, class MassRatio>
+  void start_from_warm(StepContext &ctx, const Solve &solve, Residual &residual, MassRatio ratio);
+  // A d of the conjugate gradient (see above) into response_, d = direction_.
+  void stiffness_response(const StepContext &ctx, float dt);
+  // CG over: the particles with stiffness (total + increment_) or compression take part; sets
+  // the preconditioned residual and starts the directions anew. Returns r . z.
+  double restart_directions(float to_stiffness, const std::vector<float> &total);
 
   static constexpr float kRelaxation = 0.5f;
+  static constexpr int kProjections = 3;
   int max_iterations_;
   std::vector<float> residual_, increment_;
+  std::vector<float> preconditioned_, direction_, response_;  // CG: z, d, A d
+  std::vector<Vec3f> velocity_change_;                        // CG: dv of direction_
+  std::vector<char> free_;                                    // CG: takes part
 };
 
 inline void JacobiSolver::compute_diagonal(StepContext &ctx) {
@@ -95,19 +126,58 @@ inline void JacobiSolver::compute_diagonal(StepContext &ctx) {
   });
 }
 
+inline void JacobiSolver::stiffness_response(const StepContext &ctx, float dt) {
+  const FluidParticles &p = ctx.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  velocity_change_.resize(n);
+  response_.resize(n);
+  const std::vector<float> &d = direction_;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i];
+    Vec3f sum = (p.rest_density[i] * d[i]) * ctx.work.boundary_gradient[i];
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
+      sum += ((d[i] + d[q.j]) * q.mass_grad_factor) * (xi - p.x[q.j]);
+    velocity_change_[i] = -dt * sum;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3f xi = p.x[i], dvi = velocity_change_[i];
+    float rate = p.rest_density[i] * dvi.dot(ctx.work.boundary_gradient[i]);
+    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
+      rate += q.mass_grad_factor * (dvi - velocity_change_[q.j]).dot(xi - p.x[q.j]);
+    response_[i] = -dt * rate;
+  }
+}
+
+inline double JacobiSolver::restart_directions(float to_stiffness,
+                                               const std::vector<float> &total) {
+  const std::size_t n = residual_.size();
+  free_.resize(n);
+  preconditioned_.resize(n);
+  direction_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    free_[i] = total[i] + increment_[i] > 0.0f || residual_[i] > 0.0f;
+    preconditioned_[i] = free_[i] ? residual_[i] * diagonal_[i] * to_stiffness : 0.0f;
+    direction_[i] = preconditioned_[i];
+  }
+  return deterministic_sum(
+      n, [&](std::size_t i) { return double(residual_[i]) * preconditioned_[i]; });
+}
+
 template <class Residual>
 JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
                                            Residual &&residual) {
+  if (solve.conjugate_gradient && ctx.equal_masses) return iterate_cg(ctx, solve, residual);
   return with_mass_ratios(ctx, [&](auto ratio) { return iterate(ctx, solve, residual, ratio); });
 }
 
 template <class Residual, class MassRatio>
-JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve, Residual &residual,
-                                           MassRatio ratio) {
-  FluidParticles &p = ctx.particles;
-  const auto n = static_cast<std::int64_t>(p.size());
+void JacobiSolver::start_from_warm(StepContext &ctx, const Solve &solve, Residual &residual,
+                                   MassRatio ratio) {
   std::vector<float> &total = solve.total;
-  const float to_stiffness = 1.0f / (solve.dt * solve.dt);
+  const auto n = static_cast<std::int64_t>(ctx.particles.size());
   // A free-surface particle that is not being compressed keeps no stiffness from the last step:
   // re-applied, it would kick the particle off the surface, and expansion is no error that the
   // iterations would take back (the spray of a still tank).
@@ -118,6 +188,16 @@ JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
             ? 0.0f
             : solve.warm_start * total[i];
   apply_stiffness(ctx, total, solve.dt);
+}
+
+template <class Residual, class MassRatio>
+JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve, Residual &residual,
+                                           MassRatio ratio) {
+  FluidParticles &p = ctx.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  std::vector<float> &total = solve.total;
+  const float to_stiffness = 1.0f / (solve.dt * solve.dt);
+  start_from_warm(ctx, solve, residual, ratio);
   residual_.resize(n);
   increment_.resize(n);
   Result r;
@@ -138,6 +218,83 @@ JacobiSolver::Result JacobiSolver::iterate(StepContext &ctx, const Solve &solve,
     apply_stiffness(ctx, increment_, solve.dt);
   }
   return r;
+}
+
+template <class Residual>
+JacobiSolver::Result JacobiSolver::iterate_cg(StepContext &ctx, const Solve &solve,
+                                              Residual &residual) {
+  FluidParticles &p = ctx.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  std::vector<float> &total = solve.total;
+  const float to_stiffness = 1.0f / (solve.dt * solve.dt);
+  const EqualMasses ratio;
+  start_from_warm(ctx, solve, residual, ratio);
+  std::vector<float> &r = residual_, &delta = increment_;  // residual, stiffness not yet applied
+  r.resize(n);
+  delta.assign(n, 0.0f);
+  const auto measure = [&] {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) r[i] = residual(i, ratio);
+  };
+  // Applies delta to the velocities, letting go of stiffness below zero.
+  const auto settle = [&] {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const float next = std::max(total[i] + delta[i], 0.0f);
+      delta[i] = next - total[i];
+      total[i] = next;
+    }
+    apply_stiffness(ctx, delta, solve.dt);
+    std::fill(delta.begin(), delta.end(), 0.0f);
+  };
+  measure();
+  double rz = restart_directions(to_stiffness, total);
+  Result out;
+  int projections = 0;
+  for (;; ++out.iterations) {
+    out.error = mean_compression(p, r);
+    if (out.iterations >= solve.min_iterations && out.error <= solve.tolerance) {
+      bool pulling = false;
+      for (std::int64_t i = 0; i < n; ++i) pulling |= total[i] + delta[i] < 0.0f;
+      if (!pulling || projections == kProjections) break;
+      ++projections;
+      settle();
+      measure();
+      rz = restart_directions(to_stiffness, total);
+      continue;
+    }
+    if (out.iterations >= max_iterations_) {
+      out.converged = false;
+      break;
+    }
+    stiffness_response(ctx, solve.dt);
+    const double dAd =
+        deterministic_sum(n, [&](std::size_t i) { return double(direction_[i]) * response_[i]; });
+    if (!(dAd > 0.0)) break;  // nothing left to correct
+    const auto step = static_cast<float>(rz / dAd);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      delta[i] += step * direction_[i];
+      r[i] -= step * response_[i];
+      preconditioned_[i] = free_[i] ? r[i] * diagonal_[i] * to_stiffness : 0.0f;
+    }
+    // A particle that the step compressed joins in, its direction starting afresh.
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      if (!free_[i] && r[i] > 0.0f) {
+        free_[i] = 1;
+        preconditioned_[i] = r[i] * diagonal_[i] * to_stiffness;
+      }
+    const double rz_next =
+        deterministic_sum(n, [&](std::size_t i) { return double(r[i]) * preconditioned_[i]; });
+    const auto beta = static_cast<float>(rz_next / rz);
+    rz = rz_next;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      direction_[i] = preconditioned_[i] + beta * direction_[i];
+  }
+  settle();
+  return out;
 }
 
 // Drho_i/Dt = m_i sum_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
