@@ -155,6 +155,11 @@ add_test(NAME cli.determinism_implicit_viscosity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
                  ${_cli_worlds}/viscous_tank.sdf 0.02)
 set_tests_properties(cli.determinism_implicit_viscosity PROPERTIES LABELS unit TIMEOUT 600)
+# DFSPH's density solve by conjugate gradient (fixed-block reductions) with a moving body.
+add_test(NAME cli.determinism_density_cg
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}
+                 ${_cli_worlds}/floating_box_cg.sdf 0.2)
+set_tests_properties(cli.determinism_density_cg PROPERTIES LABELS unit TIMEOUT 600)
 # Particles entering through an emitter (driven layers, growing arrays) into an implicit solve.
 add_test(NAME cli.determinism_emitter
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${_cli_bin}

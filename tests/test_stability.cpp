@@ -5,10 +5,12 @@
 // into a wall, the mean density error stays within the solver's tolerance, and after settling no
 // particle is faster than free fall over the water's depth, sqrt(2 g H) (a blow-up passes it at
 // once). Not asserted, because it does not hold yet: that the water is at rest. The rms speed
-// after 0.3 s, printed, is 0.04-0.2 m/s, over the whole tank: the density solve stops on the
-// mean compression, and its per-step error keeps the water moving (docs/reliability.md). Walls thinner than about three wall offsets
-// are sampled as one sheet (boundary/sampling.hpp); WCSPH leaks through sheets half a support
-// thick at the tank's bottom corners, so its thin walls here are 0.6 and 0.75 supports.
+// after 0.3 s, printed, is 0.04-0.2 m/s, over the whole tank: the density solve's per-step error
+// keeps the water moving (docs/reliability.md), and its conjugate gradient
+// (<density_method>cg) halves that, which a test below asserts against Jacobi. Walls thinner
+// than about three wall offsets are sampled as one sheet (boundary/sampling.hpp); WCSPH leaks
+// through sheets half a support thick at the tank's bottom corners, so its thin walls here are
+// 0.6 and 0.75 supports.
 // And a dam break at each radius, every parameter at its default: a column of water at the end
 // of a long closed tank collapses, runs up the far wall to the lid and back, and stays inside.
 // And a slow blow-up that only the divergence watch's energy budget catches.
@@ -31,12 +33,14 @@ struct Case {
   double wall;               // wall thickness, in kernel supports (4 r)
   const char *solver;
   double max_time_step;      // s; 0: the default
+  bool cg = false;           // <density_method>cg
 };
 
 std::string name(const Case &c) {
   return fmt::format("r{}mm_{}x{}x{}_wall{}_{}{}", c.radius * 1e3, c.nx, c.ny, c.nz, c.wall,
                      c.solver,
-                     c.max_time_step > 0 ? "_dt" + std::to_string(c.max_time_step) : "");
+                     c.max_time_step > 0 ? "_dt" + std::to_string(c.max_time_step) : "") +
+         (c.cg ? "_cg" : "");
 }
 
 std::string still_tank(const Case &c) {
@@ -53,53 +57,96 @@ std::string still_tank(const Case &c) {
       "</plugin></world></sdf>\n",
       testing::open_tank_walls(lx, ly, h, w), c.radius,
       c.solver,
-      c.max_time_step > 0 ? fmt::format("<max_time_step>{}</max_time_step>", c.max_time_step)
-                          : "",
+      (c.max_time_step > 0 ? fmt::format("<max_time_step>{}</max_time_step>", c.max_time_step)
+                           : std::string()) +
+          (c.cg ? "<density_method>cg</density_method>" : ""),
       lx, ly, depth);
 }
 
-class StillTank : public ::testing::TestWithParam<Case> {};
+struct StillRun {
+  std::size_t particles = 0;
+  double max_speed = 0.0;   // m/s, after settling
+  double rms = 0.0;         // m/s, after settling
+  double error = 0.0;       // mean density error after settling, fraction
+  double tolerance = 0.0;   // the solver's bound on it, fraction
+  double deepest = 1e9;     // m: the least distance of a centre from a wall's surface
+  double scale = 0.0;       // m/s: free fall over the water's depth, sqrt(2 g H)
+  double iterations = 0.0;  // density iterations per step after settling
+};
 
-TEST_P(StillTank, StaysStableAndInside) {
-  const Case c = GetParam();
+StillRun run_still_tank(const Case &c) {
   const scene::WorldConfig config = testing::load_text_world(still_tank(c), name(c));
   auto world = driver::build_world(config);
-  const double r = c.radius, d = 2.0 * r, g = config.gravity.norm();
+  const double d = 2.0 * c.radius, g = config.gravity.norm();
   const double lx = c.nx * d, ly = c.ny * d;
   const double end = 0.6, settled = 0.3;
-  double max_speed = 0.0, sum_v2 = 0.0, error = 0.0, deepest = 1e9;
+  StillRun out;
+  double sum_v2 = 0.0;
   long samples = 0, steps = 0;
   auto observe = [&](const driver::World &w, const sph::StepStats &s) {
     const auto &p = w.fluid.particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Eigen::Vector3d x = p.x[i].cast<double>();
-      deepest = std::min({deepest, x.x(), lx - x.x(), x.y(), ly - x.y(), x.z()});
+      out.deepest = std::min({out.deepest, x.x(), lx - x.x(), x.y(), ly - x.y(), x.z()});
     }
     if (w.fluid.time() < settled) return;
-    error += s.density_error, ++steps;
+    out.error += s.density_error, out.iterations += s.density_iterations, ++steps;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double v2 = p.v[i].squaredNorm();
-      max_speed = std::max(max_speed, std::sqrt(v2));
+      out.max_speed = std::max(out.max_speed, std::sqrt(v2));
       sum_v2 += v2, ++samples;
     }
   };
   testing::run_in_memory(*world, end, observe);
-  const double scale = std::sqrt(2.0 * g * c.nz * d), rms = std::sqrt(sum_v2 / std::max(samples, 1L));
+  out.particles = world->fluid.particles().size();
+  out.scale = std::sqrt(2.0 * g * c.nz * d);
+  out.rms = std::sqrt(sum_v2 / std::max(samples, 1L));
+  out.error /= std::max(steps, 1L);
+  out.iterations /= std::max(steps, 1L);
   // DFSPH: its tolerance. IISPH stops as soon as the mean compression is below the tolerance
   // and has no divergence solve, so its steps end just under it, or above it where a solve
   // stops at max_iterations (a few per cent of the steps here): half as much again. WCSPH:
   // g h / c^2 at the floor, see test_hydrostatic.
   const double solve = config.parameters.number(sph::kMaxDensityError) / 100.0;
   const std::string_view solver = c.solver;
-  const double tolerance = solver == "wcsph" ? 0.005 : solver == "iisph" ? 1.5 * solve : solve;
+  out.tolerance = solver == "wcsph" ? 0.005 : solver == "iisph" ? 1.5 * solve : solve;
   std::printf(
       "  %s: %zu particles; after %.1f s: max speed %.3f m/s (bound %.3f), rms %.4f m/s; "
-      "mean density error %.4f %% (bound %.4f %%); deepest centre %.2f mm into a wall\n",
-      name(c).c_str(), world->fluid.particles().size(), settled, max_speed, scale, rms,
-      100.0 * error / std::max(steps, 1L), 100.0 * tolerance, -1e3 * deepest);
-  EXPECT_LT(max_speed, scale);
-  EXPECT_LT(error / std::max(steps, 1L), tolerance);
-  EXPECT_GT(deepest, -r);
+      "mean density error %.4f %% (bound %.4f %%); deepest centre %.2f mm into a wall; %.1f "
+      "density iterations per step\n",
+      name(c).c_str(), out.particles, settled, out.max_speed, out.scale, out.rms,
+      100.0 * out.error, 100.0 * out.tolerance, -1e3 * out.deepest, out.iterations);
+  return out;
+}
+
+class StillTank : public ::testing::TestWithParam<Case> {};
+
+TEST_P(StillTank, StaysStableAndInside) {
+  const Case c = GetParam();
+  const StillRun run = run_still_tank(c);
+  EXPECT_LT(run.max_speed, run.scale);
+  EXPECT_LT(run.error, run.tolerance);
+  EXPECT_GT(run.deepest, -c.radius);
+}
+
+// The density solve by conjugate gradient (<density_method>cg) against relaxed Jacobi in the
+// same still tanks: the per-step error of the solve keeps a still tank moving
+// (docs/reliability.md), and CG, converging in fewer iterations to the same tolerance, leaves
+// less of it. Asserted: at most 0.7 of Jacobi's rms speed, in fewer iterations.
+TEST(StillTank, ConjugateGradientLeavesItQuieterInFewerIterations) {
+  for (Case c : {Case{0.0025, 16, 12, 16, 1, "dfsph", 0}, Case{0.005, 16, 12, 16, 2, "dfsph", 0},
+                 Case{0.025, 30, 6, 16, 1, "dfsph", 0}}) {
+    const StillRun jacobi = run_still_tank(c);
+    c.cg = true;
+    const StillRun cg = run_still_tank(c);
+    std::printf("  r = %.1f mm: rms %.4f against %.4f m/s (%.2f), %.1f against %.1f iterations\n",
+                1e3 * c.radius, cg.rms, jacobi.rms, cg.rms / jacobi.rms, cg.iterations,
+                jacobi.iterations);
+    EXPECT_LT(cg.rms, 0.7 * jacobi.rms);
+    EXPECT_LT(cg.iterations, jacobi.iterations);
+    EXPECT_LT(cg.error, cg.tolerance);
+    EXPECT_GT(cg.deepest, -c.radius);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -132,7 +179,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{0.025, 16, 12, 16, 0.75, "dfsph", 0},
         Case{0.01, 16, 12, 16, 0.5, "iisph", 0},
         Case{0.01, 16, 12, 16, 0.6, "wcsph", 0},
-        Case{0.025, 16, 12, 16, 0.75, "wcsph", 1.0}),
+        Case{0.025, 16, 12, 16, 0.75, "wcsph", 1.0},
+        // DFSPH's density solve by conjugate gradient in a thin-walled tank.
+        Case{0.01, 30, 6, 16, 0.5, "dfsph", 0, true}),
     [](const ::testing::TestParamInfo<Case> &info) {
       std::string n = name(info.param);
       std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(ch); }, '_');
