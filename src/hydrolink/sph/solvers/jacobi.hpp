@@ -270,7 +270,10 @@ JacobiSolver::Result JacobiSolver::iterate_cg(StepContext &ctx, const Solve &sol
     stiffness_response(ctx, solve.dt);
     const double dAd =
         deterministic_sum(n, [&](std::size_t i) { return double(direction_[i]) * response_[i]; });
-    if (!(dAd > 0.0)) break;  // nothing left to correct
+    if (!(dAd > 0.0)) {  // no direction left: the error stands as it is
+      out.converged = out.error <= solve.tolerance;
+      break;
+    }
     const auto step = static_cast<float>(rz / dAd);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
