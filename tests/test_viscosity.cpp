@@ -67,7 +67,9 @@ TEST(Viscosity, AutoReadsTheWallTermsViscosityToo) {
     const sph::Force *v = viscosity_of(*world);
     std::printf("  %s: %s\n", c.material, v ? v->describe().c_str() : "no viscosity force");
     ASSERT_EQ(v != nullptr, c.force) << c.material;
-    if (v) EXPECT_EQ(v->describe().rfind("implicit", 0) == 0, c.implicit) << v->describe();
+    if (v) {
+      EXPECT_EQ(v->describe().rfind("implicit", 0) == 0, c.implicit) << v->describe();
+    }
   }
 }
 

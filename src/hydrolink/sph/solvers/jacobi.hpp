@@ -32,7 +32,6 @@
 #include "hydrolink/sph/solvers/pressure_solver.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace hydrolink::sph {
 
@@ -47,6 +46,25 @@ inline constexpr Parameter kMaxIterations{
 // Particles with fewer neighbours sit at the free surface (a full 3D neighbourhood at support
 // 4 r holds about 33).
 inline constexpr std::uint16_t kMinNeighboursForDivergence = 20;
+
+// Drho_i/Dt = m_i sum_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
+// (mass_ratio.hpp), for the velocities v, with wall_flux_i = sum_b V_b v_b . grad W_ib
+template <class MassRatio>
+float density_rate(const StepContext &ctx, std::int64_t i, const std::vector<Vec3f> &v,
+                   float wall_flux, MassRatio ratio) {
+  const FluidParticles &p = ctx.particles;
+  const Vec3f xi = p.x[i], vi = v[i];
+  float rate = p.rest_density[i] * (vi.dot(ctx.work.boundary_gradient[i]) - wall_flux);
+  for (const FluidPair &q : ctx.neighbors.fluid.of(i))
+    rate += ratio(i, q.j) * q.mass_grad_factor * (vi - v[q.j]).dot(xi - p.x[q.j]);
+  return rate;
+}
+
+// ... of the particles' velocities, with the walls as they move.
+template <class MassRatio>
+float density_rate(const StepContext &ctx, std::int64_t i, MassRatio ratio) {
+  return density_rate(ctx, i, ctx.particles.v, ctx.work.boundary_flux[i], ratio);
+}
 
 class JacobiSolver : public PressureSolver {
  protected:
@@ -127,27 +145,17 @@ inline void JacobiSolver::compute_diagonal(StepContext &ctx) {
 }
 
 inline void JacobiSolver::stiffness_response(const StepContext &ctx, float dt) {
-  const FluidParticles &p = ctx.particles;
-  const auto n = static_cast<std::int64_t>(p.size());
+  const auto n = static_cast<std::int64_t>(ctx.particles.size());
   velocity_change_.resize(n);
   response_.resize(n);
-  const std::vector<float> &d = direction_;
+  const EqualMasses ratio;
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i];
-    Vec3f sum = (p.rest_density[i] * d[i]) * ctx.work.boundary_gradient[i];
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-      sum += ((d[i] + d[q.j]) * q.mass_grad_factor) * (xi - p.x[q.j]);
-    velocity_change_[i] = -dt * sum;
-  }
+  for (std::int64_t i = 0; i < n; ++i)
+    velocity_change_[i] = -dt * stiffness_gradient(ctx, i, direction_, ratio);
+  // The walls stand still for a velocity change.
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i], dvi = velocity_change_[i];
-    float rate = p.rest_density[i] * dvi.dot(ctx.work.boundary_gradient[i]);
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-      rate += q.mass_grad_factor * (dvi - velocity_change_[q.j]).dot(xi - p.x[q.j]);
-    response_[i] = -dt * rate;
-  }
+  for (std::int64_t i = 0; i < n; ++i)
+    response_[i] = -dt * density_rate(ctx, i, velocity_change_, 0.0f, ratio);
 }
 
 inline double JacobiSolver::restart_directions(float to_stiffness,
@@ -279,15 +287,10 @@ JacobiSolver::Result JacobiSolver::iterate_cg(StepContext &ctx, const Solve &sol
     for (std::int64_t i = 0; i < n; ++i) {
       delta[i] += step * direction_[i];
       r[i] -= step * response_[i];
+      // A particle that the step compressed joins in, its direction starting afresh.
+      free_[i] |= r[i] > 0.0f;
       preconditioned_[i] = free_[i] ? r[i] * diagonal_[i] * to_stiffness : 0.0f;
     }
-    // A particle that the step compressed joins in, its direction starting afresh.
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
-      if (!free_[i] && r[i] > 0.0f) {
-        free_[i] = 1;
-        preconditioned_[i] = r[i] * diagonal_[i] * to_stiffness;
-      }
     const double rz_next =
         deterministic_sum(n, [&](std::size_t i) { return double(r[i]) * preconditioned_[i]; });
     const auto beta = static_cast<float>(rz_next / rz);
@@ -298,19 +301,6 @@ JacobiSolver::Result JacobiSolver::iterate_cg(StepContext &ctx, const Solve &sol
   }
   settle();
   return out;
-}
-
-// Drho_i/Dt = m_i sum_j (v_i - v_j) . grad W_ij + rho0_i sum_b V_b (v_i - v_b) . grad W_ib
-// (mass_ratio.hpp)
-template <class MassRatio>
-float density_rate(const StepContext &ctx, std::int64_t i, MassRatio ratio) {
-  const FluidParticles &p = ctx.particles;
-  const Vec3f xi = p.x[i], vi = p.v[i];
-  float rate =
-      p.rest_density[i] * (vi.dot(ctx.work.boundary_gradient[i]) - ctx.work.boundary_flux[i]);
-  for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-    rate += ratio(i, q.j) * q.mass_grad_factor * (vi - p.v[q.j]).dot(xi - p.x[q.j]);
-  return rate;
 }
 
 }  // namespace hydrolink::sph

@@ -15,19 +15,11 @@ void PressureSolver::solve_divergence(StepContext &ctx) {
 void PressureSolver::apply_stiffness(StepContext &ctx, const std::vector<float> &beta, float dt) {
   FluidParticles &p = ctx.particles;
   const auto n = static_cast<std::int64_t>(p.size());
-  // a_i = -sum_j (r_ij beta_i + beta_j / r_ij) m_j grad W_ij - rho0_i beta_i sum_b V_b grad W_ib
   with_mass_ratios(ctx, [&](auto ratio) {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      const Vec3f xi = p.x[i];
-      const float bi = beta[i];
-      Vec3f s = (p.rest_density[i] * bi) * ctx.work.boundary_gradient[i];
-      for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
-        const float r = ratio(i, q.j);
-        s += ((r * bi + beta[q.j] / r) * q.mass_grad_factor) * (xi - p.x[q.j]);
-      }
-      p.v[i] -= dt * s;
-      impulse_[i] += dt * bi;
+      p.v[i] -= dt * stiffness_gradient(ctx, i, beta, ratio);
+      impulse_[i] += dt * beta[i];
     }
   });
 }

@@ -48,6 +48,23 @@ class PressureSolver : public Stage {
   std::vector<float> impulse_;  // sum of dt beta_i over every application in this step
 };
 
+// The pressure term of particle i for the stiffness array beta, in the equations of
+// mass_ratio.hpp (r_ij = m_i / m_j); dv_i = -dt times it:
+//   sum_j (r_ij beta_i + beta_j / r_ij) m_j grad W_ij + rho0_i beta_i sum_b V_b grad W_ib
+template <class MassRatio>
+Vec3f stiffness_gradient(const StepContext &ctx, std::int64_t i, const std::vector<float> &beta,
+                         MassRatio ratio) {
+  const FluidParticles &p = ctx.particles;
+  const Vec3f xi = p.x[i];
+  const float bi = beta[i];
+  Vec3f s = (p.rest_density[i] * bi) * ctx.work.boundary_gradient[i];
+  for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+    const float r = ratio(i, q.j);
+    s += ((r * bi + beta[q.j] / r) * q.mass_grad_factor) * (xi - p.x[q.j]);
+  }
+  return s;
+}
+
 // Average of max(residual_i, 0) / rho0_i over the particles, deterministic. Convergence counts
 // compression only, as in the papers: expansion at the free surface is not an error.
 double mean_compression(const FluidParticles &p, const std::vector<float> &residual);
