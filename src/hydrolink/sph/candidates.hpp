@@ -17,7 +17,7 @@
 
 namespace hydrolink::sph {
 
-class Candidates {
+class alignas(64) Candidates {  // per thread, side by side: a cache line of its own
  public:
   void clear() { n_ = 0; }
 

@@ -39,8 +39,10 @@ class PairLists {
   std::size_t pair_count() const;
 
   // A thread's pairs. A particle's pairs are written in one loop into room reserved for them
-  // (no capacity check per pair, no zeroing of the room first), then committed.
-  class Buffer {
+  // (no capacity check per pair, no zeroing of the room first), then committed. A cache line of
+  // its own: the threads' buffers sit side by side in one vector, and each writes its size
+  // after every particle.
+  class alignas(64) Buffer {
    public:
     std::uint32_t size() const { return size_; }
     Pair *data() { return storage_.get(); }
