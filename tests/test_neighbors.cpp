@@ -27,7 +27,8 @@ constexpr float kH = 0.04f;  // support of 10 mm particles
 
 // Fluid and boundary points in the order their grids sort them, and the grids over them.
 struct Scene {
-  explicit Scene(float h) : fluid_grid(h), boundary_grid(h) {}
+  // The boundary grid with neighbourhoods, as the static walls' (StaticBoundary).
+  explicit Scene(float h) : fluid_grid(h), boundary_grid(h, /*neighbourhoods=*/true) {}
   std::vector<Vec3f> x, xb;
   std::vector<float> volume_b, mass;  // mass follows from id, so it survives moves
   std::vector<std::uint32_t> id;      // original index of each fluid point, kept through moves
@@ -229,7 +230,7 @@ void expect_identical(const Neighbors &a, const Neighbors &b, const std::string 
 // Sort order is a permutation, stable within a cell, and the cell table partitions the points
 // into one contiguous range per distinct cell that find() returns.
 void expect_grid_consistent(CellGrid &grid, const std::vector<Vec3f> &points,
-                            const std::string &what) {
+                            const std::string &what, bool neighbourhoods = false) {
   const std::vector<std::uint32_t> order = grid.sort_order(points);
   ASSERT_EQ(order.size(), points.size()) << what;
   std::vector<bool> seen(points.size(), false);
@@ -275,6 +276,30 @@ void expect_grid_consistent(CellGrid &grid, const std::vector<Vec3f> &points,
         ASSERT_EQ(f.end, f.begin) << what << ": find() of an empty cell returned points";
       }
   }
+  // near(): true within one cell of an occupied cell, and (with neighbourhoods) only there.
+  auto occupied = [&](std::int32_t x, std::int32_t y, std::int32_t z) {
+    return std::binary_search(coords.begin(), coords.end(), std::make_tuple(x, y, z));
+  };
+  std::size_t near = 0, far = 0;
+  for (const auto &[x, y, z] : coords)
+    for (int dz = -2; dz <= 2; ++dz)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          bool expected = false;
+          for (int ez = -1; ez <= 1; ++ez)
+            for (int ey = -1; ey <= 1; ++ey)
+              for (int ex = -1; ex <= 1; ++ex)
+                expected = expected || occupied(x + dx + ex, y + dy + ey, z + dz + ez);
+          const bool got = grid.near({x + dx, y + dy, z + dz});
+          ASSERT_TRUE(got || !expected) << what << ": a cell beside points not near";
+          if (!expected) {
+            ASSERT_EQ(got, !neighbourhoods) << what << ": near() of a far cell";
+          }
+          ++(expected ? near : far);
+        }
+  if (!coords.empty()) {
+    EXPECT_GT(near, 0u);
+  }
 }
 
 // Runs find_neighbors with the default thread count, 1 and 3 threads; checks the first against
@@ -311,6 +336,21 @@ TEST(CellGrid, SortOrderIsAPermutationAndCellsHoldTheirPoints) {
   expect_grid_consistent(grid, dense, "one cell");
   expect_grid_consistent(grid, {}, "empty");
   EXPECT_EQ(grid.find({0, 0, 0}).end, 0u);
+}
+
+// A grid with neighbourhoods (the static walls') finds the same cells and says which others
+// lie beside them; its table grows as it marks them (thousands of cells here).
+TEST(CellGrid, NeighbourhoodsMarkTheCellsBesideOccupiedOnes) {
+  std::mt19937 rng(2);
+  CellGrid grid(kH, /*neighbourhoods=*/true);
+  expect_grid_consistent(
+      grid, uniform_box(rng, 3000, Vec3f(-0.3f, -0.2f, -0.1f), Vec3f(0.5f, 0.4f, 0.3f)),
+      "uniform box", true);
+  expect_grid_consistent(grid, gaussian_clusters(rng, 6, 400, 1.0f, 0.3f * kH), "clusters", true);
+  auto sheet = uniform_box(rng, 4000, Vec3f(-1.0f, -1.0f, 0.0f), Vec3f(1.0f, 1.0f, 0.1f * kH));
+  expect_grid_consistent(grid, sheet, "a wall's sheet", true);
+  expect_grid_consistent(grid, {}, "empty", true);
+  EXPECT_FALSE(grid.near({0, 0, 0}));
 }
 
 // Cells 2^21 apart share a 21-bit-per-axis Morton key. Such cells must still be told apart:

@@ -51,7 +51,7 @@ StaticBoundary::StaticBoundary(const std::vector<scene::Collision> &collisions,
     : spacing_(spacing),
       offset_(wall_offset(kernel, particle_diameter, spacing)),
       kernel_(kernel),
-      grid_(sph::support(kernel)),
+      grid_(sph::support(kernel), /*neighbourhoods=*/true),
       count_(collisions.size(), 0) {
   for (std::size_t k = 0; k < collisions.size(); ++k) {
     const scene::Collision &c = collisions[k];

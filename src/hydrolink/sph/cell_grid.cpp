@@ -95,23 +95,48 @@ void CellGrid::index(std::span<const Vec3f> points) {
     if (cells_.empty() || !(cells_.back().coord == c)) cells_.push_back({c, {i, i}});
     cells_.back().range.end = i + 1;
   }
-  const std::uint32_t capacity = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2));
-  mask_ = capacity - 1;
-  table_.assign(capacity, {});
-  for (std::uint32_t k = 0; k < cells_.size(); ++k) {
-    std::uint32_t s = hash(cells_[k].coord) & mask_;
-    while (table_[s].cell != 0) s = (s + 1) & mask_;
-    table_[s] = {cells_[k].coord, k + 1};
+  mask_ = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2)) - 1;
+  table_.assign(mask_ + 1, {});
+  for (std::uint32_t k = 0; k < cells_.size(); ++k) insert(cells_[k].coord, k + 1);
+  if (!neighbourhoods_) return;
+  std::size_t used = cells_.size();
+  for (const Cell &cell : cells_)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const CellCoord c{cell.coord.x + dx, cell.coord.y + dy, cell.coord.z + dz};
+          if (slot_of(c)) continue;
+          if (2 * ++used + 2 > table_.size()) grow();
+          insert(c, kNextToPoints);
+        }
+}
+
+void CellGrid::grow() {  // twice the slots, at most half of them used
+  std::vector<Slot> old(2 * table_.size());
+  old.swap(table_);
+  mask_ = static_cast<std::uint32_t>(table_.size() - 1);
+  for (const Slot &slot : old)
+    if (slot.cell != 0) insert(slot.coord, slot.cell);
+}
+
+void CellGrid::insert(CellCoord c, std::uint32_t cell) {
+  std::uint32_t s = hash(c) & mask_;
+  while (table_[s].cell != 0) s = (s + 1) & mask_;
+  table_[s] = {c, cell};
+}
+
+const CellGrid::Slot *CellGrid::slot_of(CellCoord c) const {
+  if (table_.empty()) return nullptr;
+  for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
+    const Slot &slot = table_[s];
+    if (slot.cell == 0) return nullptr;
+    if (slot.coord == c) return &slot;
   }
 }
 
 IndexRange CellGrid::find(CellCoord c) const {
-  if (cells_.empty()) return {};
-  for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
-    const Slot &slot = table_[s];
-    if (slot.cell == 0) return {};
-    if (slot.coord == c) return cells_[slot.cell - 1].range;
-  }
+  const Slot *slot = slot_of(c);
+  return slot && slot->cell != kNextToPoints ? cells_[slot->cell - 1].range : IndexRange{};
 }
 
 }  // namespace hydrolink::sph

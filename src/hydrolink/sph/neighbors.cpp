@@ -64,7 +64,7 @@ void find_neighbors(const Kernel &kernel, std::span<const Vec3f> x, std::span<co
       fluid.gather(fluid_grid, c, x);
       boundary.clear();
       for (const BoundaryGrid &g : boundary_view.grids)
-        if (g.grid) boundary.gather(*g.grid, c, boundary_view.x, g.first);
+        if (g.grid && g.grid->near(c)) boundary.gather(*g.grid, c, boundary_view.x, g.first);
       const IndexRange own = fluid_grid.cell_range(k);
       for (std::uint32_t i = own.begin; i < own.end; ++i) {
         const std::uint32_t first_fluid = fluid_pairs.size();
