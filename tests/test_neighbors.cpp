@@ -230,7 +230,7 @@ void expect_identical(const Neighbors &a, const Neighbors &b, const std::string 
 // Sort order is a permutation, stable within a cell, and the cell table partitions the points
 // into one contiguous range per distinct cell that find() returns.
 void expect_grid_consistent(CellGrid &grid, const std::vector<Vec3f> &points,
-                            const std::string &what, bool neighbourhoods = false) {
+                            const std::string &what) {
   const std::vector<std::uint32_t> order = grid.sort_order(points);
   ASSERT_EQ(order.size(), points.size()) << what;
   std::vector<bool> seen(points.size(), false);
@@ -276,7 +276,8 @@ void expect_grid_consistent(CellGrid &grid, const std::vector<Vec3f> &points,
         ASSERT_EQ(f.end, f.begin) << what << ": find() of an empty cell returned points";
       }
   }
-  // near(): true within one cell of an occupied cell, and (with neighbourhoods) only there.
+  // near(): true within one cell of an occupied cell, and (where the grid marks them) only
+  // there.
   auto occupied = [&](std::int32_t x, std::int32_t y, std::int32_t z) {
     return std::binary_search(coords.begin(), coords.end(), std::make_tuple(x, y, z));
   };
@@ -293,7 +294,7 @@ void expect_grid_consistent(CellGrid &grid, const std::vector<Vec3f> &points,
           const bool got = grid.near({x + dx, y + dy, z + dz});
           ASSERT_TRUE(got || !expected) << what << ": a cell beside points not near";
           if (!expected) {
-            ASSERT_EQ(got, !neighbourhoods) << what << ": near() of a far cell";
+            ASSERT_EQ(got, !grid.marks_neighbourhoods()) << what << ": near() of a far cell";
           }
           ++(expected ? near : far);
         }
@@ -338,18 +339,27 @@ TEST(CellGrid, SortOrderIsAPermutationAndCellsHoldTheirPoints) {
   EXPECT_EQ(grid.find({0, 0, 0}).end, 0u);
 }
 
-// A grid with neighbourhoods (the static walls') finds the same cells and says which others
-// lie beside them; its table grows as it marks them (thousands of cells here).
+// A grid with neighbourhoods (the static walls') finds the same cells and marks which others
+// lie beside them, unless its points are too far apart for the marks' bounding box.
 TEST(CellGrid, NeighbourhoodsMarkTheCellsBesideOccupiedOnes) {
   std::mt19937 rng(2);
   CellGrid grid(kH, /*neighbourhoods=*/true);
   expect_grid_consistent(
       grid, uniform_box(rng, 3000, Vec3f(-0.3f, -0.2f, -0.1f), Vec3f(0.5f, 0.4f, 0.3f)),
-      "uniform box", true);
-  expect_grid_consistent(grid, gaussian_clusters(rng, 6, 400, 1.0f, 0.3f * kH), "clusters", true);
+      "uniform box");
+  EXPECT_TRUE(grid.marks_neighbourhoods());
+  expect_grid_consistent(grid, gaussian_clusters(rng, 6, 400, 1.0f, 0.3f * kH), "clusters");
+  EXPECT_TRUE(grid.marks_neighbourhoods());
   auto sheet = uniform_box(rng, 4000, Vec3f(-1.0f, -1.0f, 0.0f), Vec3f(1.0f, 1.0f, 0.1f * kH));
-  expect_grid_consistent(grid, sheet, "a wall's sheet", true);
-  expect_grid_consistent(grid, {}, "empty", true);
+  expect_grid_consistent(grid, sheet, "a wall's sheet");
+  EXPECT_TRUE(grid.marks_neighbourhoods());
+  // 2e4 m across in 0.05 m cells: far more than kMaxMarks cells, so no marks.
+  auto far = gaussian_clusters(rng, 4, 300, 1e4f, kH);
+  expect_grid_consistent(grid, far, "spread over 1e4 m");
+  EXPECT_FALSE(grid.marks_neighbourhoods());
+  EXPECT_TRUE(grid.near({0, 0, 0}));
+  expect_grid_consistent(grid, {}, "empty");
+  EXPECT_TRUE(grid.marks_neighbourhoods());
   EXPECT_FALSE(grid.near({0, 0, 0}));
 }
 

@@ -95,48 +95,74 @@ void CellGrid::index(std::span<const Vec3f> points) {
     if (cells_.empty() || !(cells_.back().coord == c)) cells_.push_back({c, {i, i}});
     cells_.back().range.end = i + 1;
   }
-  mask_ = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2)) - 1;
-  table_.assign(mask_ + 1, {});
-  for (std::uint32_t k = 0; k < cells_.size(); ++k) insert(cells_[k].coord, k + 1);
+  const std::uint32_t capacity = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2));
+  mask_ = capacity - 1;
+  table_.assign(capacity, {});
+  for (std::uint32_t k = 0; k < cells_.size(); ++k) {
+    std::uint32_t s = hash(cells_[k].coord) & mask_;
+    while (table_[s].cell != 0) s = (s + 1) & mask_;
+    table_[s] = {cells_[k].coord, k + 1};
+  }
+  mark_neighbourhoods();
+}
+
+void CellGrid::mark_neighbourhoods() {
+  marked_ = false;
+  near_bits_.clear();
   if (!neighbourhoods_) return;
-  std::size_t used = cells_.size();
+  if (cells_.empty()) {  // nothing is near
+    extent_ = {0, 0, 0};
+    marked_ = true;
+    return;
+  }
+  auto coords = [](CellCoord c) { return std::array<std::int64_t, 3>{c.x, c.y, c.z}; };
+  std::array<std::int64_t, 3> low = coords(cells_[0].coord), high = low;
+  for (const Cell &cell : cells_) {
+    const auto v = coords(cell.coord);
+    for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], v[a]), high[a] = std::max(high[a], v[a]);
+  }
+  std::uint64_t count = 1;
+  for (int a = 0; a < 3; ++a) {
+    low[a] -= 1, high[a] += 1;
+    const auto n = static_cast<std::uint64_t>(high[a] - low[a] + 1);
+    if (n > kMaxMarks || count * n > kMaxMarks) return;  // far apart: no marks, near() is true
+    count *= n;
+  }
+  low_ = {static_cast<std::int32_t>(low[0]), static_cast<std::int32_t>(low[1]),
+          static_cast<std::int32_t>(low[2])};
+  extent_ = {static_cast<std::int32_t>(high[0] - low[0] + 1),
+             static_cast<std::int32_t>(high[1] - low[1] + 1),
+             static_cast<std::int32_t>(high[2] - low[2] + 1)};
+  near_bits_.assign((count + 63) / 64, 0);
   for (const Cell &cell : cells_)
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          const CellCoord c{cell.coord.x + dx, cell.coord.y + dy, cell.coord.z + dz};
-          if (slot_of(c)) continue;
-          if (2 * ++used + 2 > table_.size()) grow();
-          insert(c, kNextToPoints);
+          const std::uint64_t bit =
+              (static_cast<std::uint64_t>(cell.coord.z + dz - low_.z) * extent_.y +
+               static_cast<std::uint64_t>(cell.coord.y + dy - low_.y)) * extent_.x +
+              static_cast<std::uint64_t>(cell.coord.x + dx - low_.x);
+          near_bits_[bit >> 6] |= std::uint64_t{1} << (bit & 63);
         }
+  marked_ = true;
 }
 
-void CellGrid::grow() {  // twice the slots, at most half of them used
-  std::vector<Slot> old(2 * table_.size());
-  old.swap(table_);
-  mask_ = static_cast<std::uint32_t>(table_.size() - 1);
-  for (const Slot &slot : old)
-    if (slot.cell != 0) insert(slot.coord, slot.cell);
-}
-
-void CellGrid::insert(CellCoord c, std::uint32_t cell) {
-  std::uint32_t s = hash(c) & mask_;
-  while (table_[s].cell != 0) s = (s + 1) & mask_;
-  table_[s] = {c, cell};
-}
-
-const CellGrid::Slot *CellGrid::slot_of(CellCoord c) const {
-  if (table_.empty()) return nullptr;
-  for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
-    const Slot &slot = table_[s];
-    if (slot.cell == 0) return nullptr;
-    if (slot.coord == c) return &slot;
-  }
+bool CellGrid::near(CellCoord c) const {
+  if (!marked_) return true;
+  const std::int64_t x = std::int64_t{c.x} - low_.x, y = std::int64_t{c.y} - low_.y,
+                     z = std::int64_t{c.z} - low_.z;
+  if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) return false;
+  const auto bit = static_cast<std::uint64_t>((z * extent_.y + y) * extent_.x + x);
+  return near_bits_[bit >> 6] >> (bit & 63) & 1u;
 }
 
 IndexRange CellGrid::find(CellCoord c) const {
-  const Slot *slot = slot_of(c);
-  return slot && slot->cell != kNextToPoints ? cells_[slot->cell - 1].range : IndexRange{};
+  if (cells_.empty()) return {};
+  for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
+    const Slot &slot = table_[s];
+    if (slot.cell == 0) return {};
+    if (slot.coord == c) return cells_[slot.cell - 1].range;
+  }
 }
 
 }  // namespace hydrolink::sph

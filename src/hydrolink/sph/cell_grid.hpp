@@ -25,10 +25,10 @@ struct IndexRange {
 
 class CellGrid {
  public:
-  // With neighbourhoods, index() also records which empty cells lie next to an occupied one,
-  // so that near() can tell a searcher that 27 lookups around a cell would all miss. Worth it
-  // for a grid that is indexed rarely and searched from many cells (the static walls: most
-  // fluid cells are far from them).
+  // With neighbourhoods, index() also marks, one bit per cell of the occupied cells' bounding
+  // box, the cells within one cell of an occupied one, so that near() can tell a searcher that
+  // the 27 lookups around a cell would all miss. Worth it for a grid that is indexed rarely and
+  // searched from many cells (the static walls: most fluid cells are far from them).
   explicit CellGrid(float cell_size, bool neighbourhoods = false)
       : cell_size_(cell_size), inv_cell_size_(1.0f / cell_size), neighbourhoods_(neighbourhoods) {}
 
@@ -45,9 +45,12 @@ class CellGrid {
   IndexRange cell_range(std::size_t k) const { return cells_[k].range; }
   // The points in cell c; empty when the cell holds none.
   IndexRange find(CellCoord c) const;
-  // Whether c or one of the 26 cells around it holds a point; always true for a grid built
-  // without neighbourhoods.
-  bool near(CellCoord c) const { return !neighbourhoods_ || slot_of(c) != nullptr; }
+  // Whether c or one of the 26 cells around it may hold a point: exact where the marks exist,
+  // else always true.
+  bool near(CellCoord c) const;
+  // Whether index() made the marks: asked for, and the bounding box within kMaxMarks cells.
+  bool marks_neighbourhoods() const { return marked_; }
+  static constexpr std::uint64_t kMaxMarks = std::uint64_t{1} << 27;  // 16 MiB of bits
 
  private:
   struct Cell {
@@ -56,16 +59,17 @@ class CellGrid {
   };
   float cell_size_, inv_cell_size_;
   bool neighbourhoods_;
+  // The marks: the occupied cells' bounding box grown by one cell, x fastest.
+  bool marked_ = false;
+  CellCoord low_{}, extent_{};
+  std::vector<std::uint64_t> near_bits_;
+  void mark_neighbourhoods();
   // A slot holds its cell's coordinates, so that a lookup, hit or miss, reads one array; most
   // lookups near walls and free surfaces miss.
   struct Slot {
     CellCoord coord;
-    std::uint32_t cell;  // index into cells_ + 1, 0 = empty slot, kNextToPoints: an empty cell
-  };                     // beside an occupied one (neighbourhoods only)
-  static constexpr std::uint32_t kNextToPoints = ~0u;
-  const Slot *slot_of(CellCoord c) const;
-  void insert(CellCoord c, std::uint32_t cell);
-  void grow();
+    std::uint32_t cell;  // index into cells_ + 1, 0 = empty slot
+  };
   std::vector<Cell> cells_;
   std::vector<Slot> table_;
   std::uint32_t mask_ = 0;
