@@ -139,9 +139,9 @@ void CellGrid::mark_neighbourhoods() {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const std::uint64_t bit =
-              (static_cast<std::uint64_t>(cell.coord.z + dz - low_.z) * extent_.y +
-               static_cast<std::uint64_t>(cell.coord.y + dy - low_.y)) * extent_.x +
-              static_cast<std::uint64_t>(cell.coord.x + dx - low_.x);
+              mark_bit(std::int64_t{cell.coord.x} + dx - low_.x,
+                       std::int64_t{cell.coord.y} + dy - low_.y,
+                       std::int64_t{cell.coord.z} + dz - low_.z);
           near_bits_[bit >> 6] |= std::uint64_t{1} << (bit & 63);
         }
   marked_ = true;
@@ -152,7 +152,7 @@ bool CellGrid::near(CellCoord c) const {
   const std::int64_t x = std::int64_t{c.x} - low_.x, y = std::int64_t{c.y} - low_.y,
                      z = std::int64_t{c.z} - low_.z;
   if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) return false;
-  const auto bit = static_cast<std::uint64_t>((z * extent_.y + y) * extent_.x + x);
+  const std::uint64_t bit = mark_bit(x, y, z);
   return near_bits_[bit >> 6] >> (bit & 63) & 1u;
 }
 

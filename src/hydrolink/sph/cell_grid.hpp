@@ -64,6 +64,10 @@ class CellGrid {
   CellCoord low_{}, extent_{};
   std::vector<std::uint64_t> near_bits_;
   void mark_neighbourhoods();
+  // The bit of the cell at (x, y, z) from low_, inside the marks' box.
+  std::uint64_t mark_bit(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    return static_cast<std::uint64_t>((z * extent_.y + y) * extent_.x + x);
+  }
   // A slot holds its cell's coordinates, so that a lookup, hit or miss, reads one array; most
   // lookups near walls and free surfaces miss.
   struct Slot {

@@ -109,8 +109,8 @@ class JacobiSolver : public PressureSolver {
   void start_from_warm(StepContext &ctx, const Solve &solve, Residual &residual, MassRatio ratio);
   // A d of the conjugate gradient (see above) into response_, d = direction_.
   void stiffness_response(const StepContext &ctx, float dt);
-  // CG over: the particles with stiffness (total + increment_) or compression take part; sets
-  // the preconditioned residual and starts the directions anew. Returns r . z.
+  // CG over, with all stiffness applied: the particles with stiffness or compression take part;
+  // sets the preconditioned residual and starts the directions anew. Returns r . z.
   double restart_directions(float to_stiffness, const std::vector<float> &total);
 
   static constexpr float kRelaxation = 0.5f;
@@ -166,7 +166,7 @@ inline double JacobiSolver::restart_directions(float to_stiffness,
   direction_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    free_[i] = total[i] + increment_[i] > 0.0f || residual_[i] > 0.0f;
+    free_[i] = total[i] > 0.0f || residual_[i] > 0.0f;
     preconditioned_[i] = free_[i] ? residual_[i] * diagonal_[i] * to_stiffness : 0.0f;
     direction_[i] = preconditioned_[i];
   }
