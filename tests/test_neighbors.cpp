@@ -228,7 +228,8 @@ void expect_identical(const Neighbors &a, const Neighbors &b, const std::string 
 }
 
 // Sort order is a permutation, stable within a cell, and the cell table partitions the points
-// into one contiguous range per distinct cell that find() returns.
+// into one contiguous range per distinct cell that find() returns (from the dense table or the
+// hash table, whichever the grid chose).
 void expect_grid_consistent(CellGrid &grid, const std::vector<Vec3f> &points,
                             const std::string &what) {
   const std::vector<std::uint32_t> order = grid.sort_order(points);
@@ -326,10 +327,13 @@ TEST(CellGrid, SortOrderIsAPermutationAndCellsHoldTheirPoints) {
   expect_grid_consistent(
       grid, uniform_box(rng, 3000, Vec3f(-0.3f, -0.2f, -0.1f), Vec3f(0.5f, 0.4f, 0.3f)),
       "uniform box");
+  EXPECT_TRUE(grid.looks_up_densely()) << "a compact box of cells";
   expect_grid_consistent(grid, gaussian_clusters(rng, 6, 400, 1.0f, 0.3f * kH), "clusters");
+  EXPECT_FALSE(grid.looks_up_densely()) << "six clusters 1 m apart in 5 cm cells";
   auto far = uniform_box(rng, 1000, Vec3f::Constant(-1e4f), Vec3f::Constant(1e4f));
   for (const auto &p : gaussian_clusters(rng, 4, 300, 1e4f, kH)) far.push_back(p);
   expect_grid_consistent(grid, far, "spread over 1e4 m");
+  EXPECT_FALSE(grid.looks_up_densely());
   // Many points in one cell, and duplicates: the grid must keep their input order.
   std::vector<Vec3f> dense(500, Vec3f(0.01f, 0.01f, 0.01f));
   for (auto &p : uniform_box(rng, 500, Vec3f::Zero(), Vec3f::Constant(0.5f * kH)))

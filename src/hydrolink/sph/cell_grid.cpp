@@ -95,6 +95,46 @@ void CellGrid::index(std::span<const Vec3f> points) {
     if (cells_.empty() || !(cells_.back().coord == c)) cells_.push_back({c, {i, i}});
     cells_.back().range.end = i + 1;
   }
+  if (bounding_box(0, kDensePerCell * cells_.size(), dense_box_))
+    index_densely();
+  else
+    index_by_hash();
+  mark_neighbourhoods();
+}
+
+bool CellGrid::bounding_box(int grow, std::uint64_t limit, Box &box) const {
+  if (cells_.empty()) return false;
+  auto coords = [](CellCoord c) { return std::array<std::int64_t, 3>{c.x, c.y, c.z}; };
+  std::array<std::int64_t, 3> low = coords(cells_[0].coord), high = low;
+  for (const Cell &cell : cells_) {
+    const auto v = coords(cell.coord);
+    for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], v[a]), high[a] = std::max(high[a], v[a]);
+  }
+  std::uint64_t size = 1;
+  for (int a = 0; a < 3; ++a) {
+    low[a] -= grow, high[a] += grow;
+    const auto n = static_cast<std::uint64_t>(high[a] - low[a] + 1);
+    if (n > limit || size * n > limit) return false;
+    size *= n;
+  }
+  auto coord = [](const std::array<std::int64_t, 3> &v) {
+    return CellCoord{static_cast<std::int32_t>(v[0]), static_cast<std::int32_t>(v[1]),
+                     static_cast<std::int32_t>(v[2])};
+  };
+  box.low = coord(low);
+  box.extent = coord({high[0] - low[0] + 1, high[1] - low[1] + 1, high[2] - low[2] + 1});
+  box.size = size;
+  return true;
+}
+
+void CellGrid::index_densely() {
+  table_.clear();
+  dense_.assign(dense_box_.size, 0);
+  for (std::uint32_t k = 0; k < cells_.size(); ++k) dense_[dense_box_.offset(cells_[k].coord)] = k + 1;
+}
+
+void CellGrid::index_by_hash() {
+  dense_.clear();
   const std::uint32_t capacity = std::bit_ceil(static_cast<std::uint32_t>(2 * cells_.size() + 2));
   mask_ = capacity - 1;
   table_.assign(capacity, {});
@@ -103,60 +143,32 @@ void CellGrid::index(std::span<const Vec3f> points) {
     while (table_[s].cell != 0) s = (s + 1) & mask_;
     table_[s] = {cells_[k].coord, k + 1};
   }
-  mark_neighbourhoods();
 }
 
 void CellGrid::mark_neighbourhoods() {
-  marked_ = false;
   near_bits_.clear();
-  if (!neighbourhoods_) return;
-  if (cells_.empty()) {  // nothing is near
-    extent_ = {0, 0, 0};
-    marked_ = true;
-    return;
-  }
-  auto coords = [](CellCoord c) { return std::array<std::int64_t, 3>{c.x, c.y, c.z}; };
-  std::array<std::int64_t, 3> low = coords(cells_[0].coord), high = low;
-  for (const Cell &cell : cells_) {
-    const auto v = coords(cell.coord);
-    for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], v[a]), high[a] = std::max(high[a], v[a]);
-  }
-  std::uint64_t count = 1;
-  for (int a = 0; a < 3; ++a) {
-    low[a] -= 1, high[a] += 1;
-    const auto n = static_cast<std::uint64_t>(high[a] - low[a] + 1);
-    if (n > kMaxMarks || count * n > kMaxMarks) return;  // far apart: no marks, near() is true
-    count *= n;
-  }
-  low_ = {static_cast<std::int32_t>(low[0]), static_cast<std::int32_t>(low[1]),
-          static_cast<std::int32_t>(low[2])};
-  extent_ = {static_cast<std::int32_t>(high[0] - low[0] + 1),
-             static_cast<std::int32_t>(high[1] - low[1] + 1),
-             static_cast<std::int32_t>(high[2] - low[2] + 1)};
-  near_bits_.assign((count + 63) / 64, 0);
+  marks_box_ = {};
+  // No cells: nothing is near, marked by an empty box. Too far apart: no marks, all near.
+  marked_ = neighbourhoods_ && (cells_.empty() || bounding_box(1, kMaxMarks, marks_box_));
+  if (!marked_ || cells_.empty()) return;
+  near_bits_.assign((marks_box_.size + 63) / 64, 0);
   for (const Cell &cell : cells_)
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          const std::uint64_t bit =
-              mark_bit(std::int64_t{cell.coord.x} + dx - low_.x,
-                       std::int64_t{cell.coord.y} + dy - low_.y,
-                       std::int64_t{cell.coord.z} + dz - low_.z);
+          const auto bit = static_cast<std::uint64_t>(
+              marks_box_.offset({cell.coord.x + dx, cell.coord.y + dy, cell.coord.z + dz}));
           near_bits_[bit >> 6] |= std::uint64_t{1} << (bit & 63);
         }
-  marked_ = true;
 }
 
 bool CellGrid::near(CellCoord c) const {
   if (!marked_) return true;
-  const std::int64_t x = std::int64_t{c.x} - low_.x, y = std::int64_t{c.y} - low_.y,
-                     z = std::int64_t{c.z} - low_.z;
-  if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) return false;
-  const std::uint64_t bit = mark_bit(x, y, z);
-  return near_bits_[bit >> 6] >> (bit & 63) & 1u;
+  const std::int64_t bit = marks_box_.offset(c);
+  return bit >= 0 && (near_bits_[bit >> 6] >> (bit & 63) & 1u);
 }
 
-IndexRange CellGrid::find(CellCoord c) const {
+IndexRange CellGrid::find_by_hash(CellCoord c) const {
   if (cells_.empty()) return {};
   for (std::uint32_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
     const Slot &slot = table_[s];

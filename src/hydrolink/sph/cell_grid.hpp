@@ -44,12 +44,20 @@ class CellGrid {
   CellCoord cell_coord(std::size_t k) const { return cells_[k].coord; }
   IndexRange cell_range(std::size_t k) const { return cells_[k].range; }
   // The points in cell c; empty when the cell holds none.
-  IndexRange find(CellCoord c) const;
+  IndexRange find(CellCoord c) const {
+    if (!dense_.empty()) {
+      const std::int64_t k = dense_box_.offset(c);
+      return k >= 0 && dense_[k] != 0 ? cells_[dense_[k] - 1].range : IndexRange{};
+    }
+    return find_by_hash(c);
+  }
   // Whether c or one of the 26 cells around it may hold a point: exact where the marks exist,
   // else always true.
   bool near(CellCoord c) const;
   // Whether index() made the marks: asked for, and the bounding box within kMaxMarks cells.
   bool marks_neighbourhoods() const { return marked_; }
+  // Whether find() reads the dense table (else the hash table).
+  bool looks_up_densely() const { return !dense_.empty(); }
   static constexpr std::uint64_t kMaxMarks = std::uint64_t{1} << 27;  // 16 MiB of bits
 
  private:
@@ -57,17 +65,36 @@ class CellGrid {
     CellCoord coord;
     IndexRange range;
   };
+  // A box of cells, x fastest: low corner, extent and size.
+  struct Box {
+    CellCoord low{}, extent{};
+    std::uint64_t size = 0;
+    // Offset of the cell at c, or -1 outside the box.
+    std::int64_t offset(CellCoord c) const {
+      const std::int64_t x = std::int64_t{c.x} - low.x, y = std::int64_t{c.y} - low.y,
+                         z = std::int64_t{c.z} - low.z;
+      if (x < 0 || y < 0 || z < 0 || x >= extent.x || y >= extent.y || z >= extent.z) return -1;
+      return (z * extent.y + y) * extent.x + x;
+    }
+  };
+  // The occupied cells' bounding box grown by grow cells on every side; false if it would hold
+  // more than limit cells.
+  bool bounding_box(int grow, std::uint64_t limit, Box &box) const;
   float cell_size_, inv_cell_size_;
   bool neighbourhoods_;
-  // The marks: the occupied cells' bounding box grown by one cell, x fastest.
+  // The marks: one bit per cell of the occupied cells' bounding box grown by one cell.
   bool marked_ = false;
-  CellCoord low_{}, extent_{};
+  Box marks_box_;
   std::vector<std::uint64_t> near_bits_;
   void mark_neighbourhoods();
-  // The bit of the cell at (x, y, z) from low_, inside the marks' box.
-  std::uint64_t mark_bit(std::int64_t x, std::int64_t y, std::int64_t z) const {
-    return static_cast<std::uint64_t>((z * extent_.y + y) * extent_.x + x);
-  }
+  // Lookup by position in the occupied cells' bounding box where that box is at most
+  // kDensePerCell times larger than the occupied cells (a fluid's, most walls'): one load
+  // instead of probing the hash table, which is left empty then.
+  static constexpr std::uint64_t kDensePerCell = 16;
+  Box dense_box_;
+  std::vector<std::uint32_t> dense_;  // index into cells_ + 1, 0 = empty cell
+  void index_densely();
+  void index_by_hash();
   // A slot holds its cell's coordinates, so that a lookup, hit or miss, reads one array; most
   // lookups near walls and free surfaces miss.
   struct Slot {
@@ -76,6 +103,7 @@ class CellGrid {
   };
   std::vector<Cell> cells_;
   std::vector<Slot> table_;
+  IndexRange find_by_hash(CellCoord c) const;
   std::uint32_t mask_ = 0;
   // sort scratch
   std::vector<std::uint64_t> keys_, keys_tmp_;
