@@ -62,6 +62,7 @@ TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
           "newton");
       config.parameters.set("solver", std::string(solver.name));
       auto world = driver::build_world(config);
+      world->boundary.set_wall_reactions(true);
       // A force added to the registry must be turned on here too (water's defaults and the
       // wind turn on the ones there are).
       ASSERT_EQ(world->fluid.forces().size(), sph::forces().size());
@@ -92,6 +93,30 @@ TEST(Coupling, FluidMomentumChangeIsGravityPlusBoundaryImpulses) {
       EXPECT_LT(worst, 1e-4) << solver.name;
     }
   }
+}
+
+// The walls' impulse is summed only when asked for; the links' impulses are the same either way.
+TEST(Coupling, WallReactionsAreSummedOnlyWhenAskedFor) {
+  const std::string text = testing::tank_world(
+      TankSpec{}, testing::box_model("box", "0.1 0.1 0.12 0.3 0.2 0", {0.1, 0.1, 0.05}, 600.0));
+  auto quiet = driver::build_world(testing::load_text_world(text, "walls_quiet"));
+  auto asked = driver::build_world(testing::load_text_world(text, "walls_asked"));
+  asked->boundary.set_wall_reactions(true);
+  for (int k = 0; k < 30; ++k) {
+    quiet->step(1.0);
+    asked->step(1.0);
+    const auto &q = quiet->fluid.boundary_impulses(), &a = asked->fluid.boundary_impulses();
+    ASSERT_EQ(q.size(), 2u);
+    EXPECT_EQ(q[0].linear, Eigen::Vector3d::Zero()) << "step " << k;
+    EXPECT_EQ(q[1].linear, a[1].linear) << "step " << k;
+    EXPECT_EQ(q[1].angular, a[1].angular) << "step " << k;
+  }
+  // The water rests on the floor: the walls take its weight.
+  const double weight = fluid_mass(*asked) * asked->config.gravity.norm();
+  const double dt = asked->fluid.clock().dt;
+  std::printf("  wall impulse per step over M g dt after 30 steps: %.3f\n",
+              asked->fluid.boundary_impulses()[0].linear.z() / (-weight * dt));
+  EXPECT_GT(-asked->fluid.boundary_impulses()[0].linear.z(), 0.5 * weight * dt);
 }
 
 TEST(Coupling, BodyOverlappingTheFluidAtStartDoesNotExplode) {

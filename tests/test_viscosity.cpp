@@ -200,6 +200,7 @@ struct Steady {
 };
 
 Steady steady_average(driver::World &world, double settle) {
+  world.boundary.set_wall_reactions(true);
   Steady sum;
   double time = 0.0;
   std::vector<rigid::JointState> joints;

@@ -26,6 +26,9 @@ class BoundarySet {
     copy_walls();
   }
   const MovingBoundary &links() const { return links_; }
+  // Whether the fluid's impulse on the static walls (slot 0) is summed; off by default, as no
+  // output reads it: the links' impulses are always summed.
+  void set_wall_reactions(bool on) { wall_reactions_ = on; }
   std::size_t size() const { return x_.size(); }
 
  private:
@@ -36,6 +39,7 @@ class BoundarySet {
   std::vector<Vec3f> x_, velocity_;
   std::vector<float> volume_;
   std::vector<std::uint16_t> owner_;
+  bool wall_reactions_ = false;
 };
 
 }  // namespace hydrolink::boundary

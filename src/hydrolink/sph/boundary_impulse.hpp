@@ -20,11 +20,14 @@ struct BoundaryImpulse {
 };
 
 // Adds to out[owner] minus on_fluid(i, pair), the impulse (N s) fluid particle i received from
-// the pair's boundary particle, over every fluid-boundary pair; out has one entry per owner
-// slot (see BoundaryView::owner). Deterministic for any thread count.
+// the pair's boundary particle, over every pair with a reacting boundary particle (see
+// BoundaryView::reacting); out has one entry per owner slot (see BoundaryView::owner).
+// Deterministic for any thread count.
 template <class OnFluid>
 void add_pair_reactions(const StepContext &ctx, std::vector<BoundaryImpulse> &out,
                         OnFluid &&on_fluid) {
+  const std::uint32_t reacting = ctx.boundary.reacting;
+  if (reacting == 0) return;
   const std::size_t n = ctx.particles.size(), owners = out.size();
   const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<BoundaryImpulse> partial(blocks * owners);
@@ -34,6 +37,7 @@ void add_pair_reactions(const StepContext &ctx, std::vector<BoundaryImpulse> &ou
     const std::size_t end = std::min(n, (block + 1) * kReductionBlock);
     for (std::size_t i = block * kReductionBlock; i < end; ++i)
       for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
+        if (q.b >= reacting) continue;
         const Vec3 on_owner = -on_fluid(i, q).template cast<double>();
         BoundaryImpulse &s = sums[ctx.boundary.owner[q.b]];
         s.linear += on_owner;

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 namespace hydrolink::sph {
@@ -25,6 +26,10 @@ struct BoundaryView {
   std::span<const Vec3f> velocity;  // m/s; zero for static walls
   std::span<const std::uint16_t> owner;
   std::size_t owner_count = 1;
+  // The particles [0, reacting) take the fluid's reaction (BoundaryImpulse); the others' owners
+  // are not told, which spares a pass over their pairs (the static walls' impulse, which only
+  // tests read, unless asked for: BoundarySet::set_wall_reactions).
+  std::uint32_t reacting = std::numeric_limits<std::uint32_t>::max();
   std::array<BoundaryGrid, 2> grids{};
   float max_speed = 0.0f;  // largest |velocity|, for the CFL condition
 };

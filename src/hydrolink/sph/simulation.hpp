@@ -56,7 +56,8 @@ class Simulation {
   const Neighbors &neighbors() const { return neighbors_; }
   const PressureSolver &solver() const { return *solver_; }
   const std::vector<std::unique_ptr<Force>> &forces() const { return forces_; }
-  // What the fluid exerted on each boundary owner in the last step (see BoundaryView::owner).
+  // What the fluid exerted on each boundary owner in the last step (see BoundaryView::owner);
+  // zero for the owners that do not react (BoundaryView::reacting).
   const std::vector<BoundaryImpulse> &boundary_impulses() const { return impulses_; }
   // Seconds spent in each stage so far.
   const Profile &profile() const { return profile_; }
