@@ -5,6 +5,8 @@
 #include <cmath>
 #include <tuple>
 
+#include <omp.h>
+
 namespace hydrolink::sph {
 namespace {
 
@@ -50,28 +52,53 @@ const std::vector<std::uint32_t> &CellGrid::sort_order(std::span<const Vec3f> po
   order_.resize(n);
   keys_tmp_.resize(n);
   order_tmp_.resize(n);
-#pragma omp parallel for schedule(static)
+  std::uint64_t all_or = 0, all_and = ~0ull;
+#pragma omp parallel for schedule(static) reduction(| : all_or) reduction(& : all_and)
   for (std::size_t i = 0; i < n; ++i) {
     coords_[i] = cell_of(points[i]);
     keys_[i] = morton_key(coords_[i]);
     order_[i] = static_cast<std::uint32_t>(i);
+    all_or |= keys_[i], all_and &= keys_[i];
   }
   // LSD radix sort, 8 bits a pass; passes in which every key has the same digit are skipped.
-  std::uint64_t all_or = 0, all_and = ~0ull;
-  for (std::uint64_t k : keys_) all_or |= k, all_and &= k;
+  // Each thread counts and then moves its own contiguous part of the keys, its digits' places
+  // following those of the parts before it: the result is the stable order, for any thread
+  // count.
   const std::uint64_t varying = all_or ^ all_and;
-  for (int shift = 0; shift < 64; shift += 8) {
-    if (((varying >> shift) & 0xff) == 0) continue;
-    std::array<std::uint32_t, 257> start{};
-    for (std::uint64_t k : keys_) ++start[((k >> shift) & 0xff) + 1];
-    for (int d = 0; d < 256; ++d) start[d + 1] += start[d];
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t dst = start[(keys_[i] >> shift) & 0xff]++;
-      keys_tmp_[dst] = keys_[i];
-      order_tmp_[dst] = order_[i];
+  using Counts = std::array<std::uint32_t, 256>;
+  std::vector<Counts> place(omp_get_max_threads());
+#pragma omp parallel
+  {
+    const std::size_t t = omp_get_thread_num(), parts = omp_get_num_threads();
+    const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
+    for (int shift = 0; shift < 64; shift += 8) {
+      if (((varying >> shift) & 0xff) == 0) continue;
+      Counts &mine = place[t];
+      mine.fill(0);
+      for (std::size_t i = begin; i < end; ++i) ++mine[(keys_[i] >> shift) & 0xff];
+#pragma omp barrier
+#pragma omp single
+      {
+        std::uint32_t next = 0;
+        for (int d = 0; d < 256; ++d)
+          for (std::size_t p = 0; p < parts; ++p) {
+            const std::uint32_t count = place[p][d];
+            place[p][d] = next;
+            next += count;
+          }
+      }
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t dst = mine[(keys_[i] >> shift) & 0xff]++;
+        keys_tmp_[dst] = keys_[i];
+        order_tmp_[dst] = order_[i];
+      }
+#pragma omp barrier
+#pragma omp single
+      {
+        keys_.swap(keys_tmp_);
+        order_.swap(order_tmp_);
+      }
     }
-    keys_.swap(keys_tmp_);
-    order_.swap(order_tmp_);
   }
   // Distinct cells 2^21 apart share a key: order such runs by coordinate (rare).
   for (std::size_t b = 0; b < n;) {
@@ -89,9 +116,13 @@ const std::vector<std::uint32_t> &CellGrid::sort_order(std::span<const Vec3f> po
 }
 
 void CellGrid::index(std::span<const Vec3f> points) {
+  const std::size_t n = points.size();
+  coords_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) coords_[i] = cell_of(points[i]);
   cells_.clear();
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    const CellCoord c = cell_of(points[i]);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const CellCoord c = coords_[i];
     if (cells_.empty() || !(cells_.back().coord == c)) cells_.push_back({c, {i, i}});
     cells_.back().range.end = i + 1;
   }
