@@ -1,8 +1,10 @@
 // Compact hashing over an unbounded uniform grid (Ihmsen et al. 2011, "A parallel SPH
 // implementation on multi-core CPUs", Sec. 4): only occupied cells are stored, in a table
 // addressed by a hash of the integer cell coordinates, so the cost does not depend on how far
-// apart the particles are. Points are kept sorted along a z-order (Morton) curve of their cells,
-// which makes every cell a contiguous index range and neighbouring cells close in memory.
+// apart the particles are. Where the occupied cells fill their bounding box well enough (a
+// body of fluid, most walls), a dense table over that box replaces the hash table: a lookup is
+// then one load. Points are kept sorted along a z-order (Morton) curve of their cells, which
+// makes every cell a contiguous index range and neighbouring cells close in memory.
 #pragma once
 
 #include "hydrolink/sph/types.hpp"
