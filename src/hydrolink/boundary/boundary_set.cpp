@@ -37,8 +37,8 @@ sph::BoundaryView BoundarySet::view() const {
   v.velocity = velocity_;
   v.owner = owner_;
   v.owner_count = 1 + links_.link_count();
-  v.reacting = static_cast<std::uint32_t>(wall_reactions_ ? x_.size() : links_.size());
   const auto first_wall = static_cast<std::uint32_t>(links_.size());
+  v.reacting = wall_reactions_ ? static_cast<std::uint32_t>(x_.size()) : first_wall;
   v.grids = {sph::BoundaryGrid{links_.size() > 0 ? &links_.grid() : nullptr, 0},
              sph::BoundaryGrid{&walls_.grid(), first_wall}};
   v.max_speed = links_.max_speed();

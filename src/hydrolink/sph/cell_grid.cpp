@@ -161,7 +161,8 @@ bool CellGrid::bounding_box(int grow, std::uint64_t limit, Box &box) const {
 void CellGrid::index_densely() {
   table_.clear();
   dense_.assign(dense_box_.size, 0);
-  for (std::uint32_t k = 0; k < cells_.size(); ++k) dense_[dense_box_.offset(cells_[k].coord)] = k + 1;
+  for (std::uint32_t k = 0; k < cells_.size(); ++k)
+    dense_[dense_box_.offset(cells_[k].coord)] = k + 1;
 }
 
 void CellGrid::index_by_hash() {
