@@ -87,6 +87,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/stage.cpp
   src/hydrolink/sph/forces/registry.cpp
   src/hydrolink/sph/forces/implicit_viscosity.cpp
+  src/hydrolink/sph/forces/isotropic_weights.cpp
   src/hydrolink/sph/forces/viscosity.cpp
   src/hydrolink/sph/forces/air_drag.cpp
   src/hydrolink/sph/forces/vorticity.cpp

@@ -59,9 +59,10 @@ TEST(Viscosity, AutoReadsTheWallTermsViscosityToo) {
       {"<viscosity>0</viscosity><boundary_viscosity>1e-3</boundary_viscosity>", true, false}};
   for (const Case &c : cases) {
     testing::TankSpec t;
-    t.fluids = fmt::format("<fluid name=\"water\">{}<block><min>0 0 0</min><max>0.05 0.05 "
-                           "0.05</max></block></fluid>",
-                           c.material);
+    t.fluids = fmt::format(
+        "<fluid name=\"water\">{}<block><min>0 0 0</min><max>0.05 0.05 "
+        "0.05</max></block></fluid>",
+        c.material);
     auto world = driver::build_world(
         testing::load_text_world(testing::tank_world(t, ""), "viscosity_walls_auto"));
     const sph::Force *v = viscosity_of(*world);
@@ -122,14 +123,16 @@ TEST(Viscosity, AStiffPasteSettlesWithoutItsEnergyEverGrowing) {
 // drives at U along x. Once the profile has set in (after a few H^2 / nu) the stress is the
 // same across every plane: on the plate, on the floor, and mu du/dz in the layer.
 //
-// With <wall_friction>no_slip (boundary/wall_friction.hpp) du/dz is U/H. But the Morris Laplacian's
+// With <wall_friction>no_slip (boundary/wall_friction.hpp) du/dz is U/H. The Morris Laplacian's
 // shear stress is the kernel's fourth moment over the neighbours, and on the cubic lattice the
 // fluid starts on and keeps in layered shear, at a support of two spacings, that moment is 0.70
-// of the continuum's (Wendland C2: 0.58; three spacings: 0.94): the discrete fluid carries
-// lattice-aligned shear at 0.70 nu. The test asserts the measured stress against that, computed
-// below from the kernel, and prints how far the plate's drag is from mu U A / H. Free edges lose
-// stress (fewer neighbours); two footprints of different length L, same width and edges, give
-// the stress of the middle as the difference of the forces over the difference of the areas.
+// of the continuum's (computed below from the kernel): with plain pair weights
+// (<viscosity_isotropy>off) the fluid carries lattice-aligned shear at 0.70 nu, which the test
+// asserts. The isotropic pair weights (isotropic_weights.hpp), on by default with the implicit
+// method, take that anisotropy out: the stress is then mu U / H within 5 % (the target
+// is 15 %), what the no-slip gradient's 1.03 U/H leaves. Free edges lose stress (fewer
+// neighbours); two footprints of different length L, same width and edges, give the stress of
+// the middle as the difference of the forces over the difference of the areas.
 struct Couette {
   double length = 0.05, width = 0.04, depth = 0.02;  // m
   double nu = 0.05, speed = 0.01;                    // m^2/s, m/s
@@ -243,34 +246,106 @@ double lattice_shear_factor(double radius) {
   return moment / -0.2;
 }
 
-TEST(Viscosity, PlaneCouetteCarriesTheStressOfItsDiscreteLaplacian) {
-  Couette shorter, longer;
+// The middle's stress, from the short and the long footprint.
+struct CouetteStress {
+  double stress = 0.0;    // Pa, on the fluid, along the plate's motion
+  double layer = 0.0;     // Pa, mu du/dz in the layer
+  double speed = 0.0;     // m/s, the plate's
+  double expected = 0.0;  // Pa, mu U / H at that speed
+};
+
+CouetteStress couette_stress(const Couette &shorter, const std::string &name) {
+  Couette longer = shorter;
   longer.length = 2 * shorter.length;
-  const Drag a = couette_drag(shorter, "couette_short"), b = couette_drag(longer, "couette_long");
+  const Drag a = couette_drag(shorter, name + "_short"), b = couette_drag(longer, name + "_long");
   const double mu = 1000.0 * shorter.nu, area = (longer.length - shorter.length) * shorter.width;
-  const double stress = -(b.plate - a.plate) / area;  // on the fluid, along the plate's motion
-  const double layer = mu * 0.5 * (a.shear_rate + b.shear_rate);
-  const double factor = lattice_shear_factor(shorter.radius);
-  const double u = 0.5 * (a.velocity + b.velocity);
+  CouetteStress out;
+  out.stress = -(b.plate - a.plate) / area;
+  out.layer = mu * 0.5 * (a.shear_rate + b.shear_rate);
+  out.speed = 0.5 * (a.velocity + b.velocity);
+  out.expected = mu * out.speed / shorter.depth;
   std::printf(
-      "  footprints %.0f and %.0f x %.0f mm, H = %.0f mm, nu = %g m^2/s, r = %.2f mm (%zu, %zu "
-      "particles), plate at %.5f and %.5f m/s:\n"
+      "  %s: footprints %.0f and %.0f x %.0f mm, H = %.0f mm, nu = %g m^2/s, r = %.2f mm (%zu, "
+      "%zu particles), plate at %.5f and %.5f m/s:\n"
       "    drag on the plate %.5f and %.5f N, on the floor %.5f and %.5f N\n"
-      "    stress of the middle %.3f Pa; mu du/dz in the layer %.3f Pa (du/dz %.3f U/H); "
-      "ratio %.3f against the lattice's %.3f\n"
-      "    against mu U / H = %.3f Pa: %+.1f %% (the issue's target is 15 %%)\n",
-      1e3 * shorter.length, 1e3 * longer.length, 1e3 * shorter.width, 1e3 * shorter.depth,
-      shorter.nu, 1e3 * shorter.radius, a.particles, b.particles, a.velocity, b.velocity, a.plate,
-      b.plate, a.floor, b.floor, stress, layer, layer / (mu * u / shorter.depth), stress / layer,
-      factor, mu * u / shorter.depth, 100 * (stress / (mu * u / shorter.depth) - 1));
+      "    stress of the middle %.3f Pa; mu du/dz in the layer %.3f Pa (du/dz %.3f U/H); ratio "
+      "%.3f\n    against mu U / H = %.3f Pa: %+.1f %%\n",
+      name.c_str(), 1e3 * shorter.length, 1e3 * longer.length, 1e3 * shorter.width,
+      1e3 * shorter.depth, shorter.nu, 1e3 * shorter.radius, a.particles, b.particles, a.velocity,
+      b.velocity, a.plate, b.plate, a.floor, b.floor, out.stress, out.layer,
+      out.layer / out.expected, out.stress / out.layer, out.expected,
+      100 * (out.stress / out.expected - 1));
   // Steady: what the plate puts in, the floor takes out.
   EXPECT_NEAR(a.floor, -a.plate, 0.01 * std::abs(a.plate));
   EXPECT_NEAR(b.floor, -b.plate, 0.01 * std::abs(b.plate));
-  // No slip at the walls, and the layer carries its discrete operator's stress.
-  EXPECT_NEAR(layer / (mu * u / shorter.depth), 1.0, 0.05);
-  EXPECT_NEAR(stress / layer, factor, 0.05 * factor);
-  // And the plate holds its speed within the proportional loop's T / kp.
-  EXPECT_NEAR(u, shorter.speed, 0.05 * shorter.speed);
+  // No slip at the walls, and the plate holds its speed within the proportional loop's T / kp.
+  EXPECT_NEAR(out.layer / out.expected, 1.0, 0.05);
+  EXPECT_NEAR(out.speed, shorter.speed, 0.05 * shorter.speed);
+  return out;
+}
+
+TEST(Viscosity, PlaneCouetteCarriesMuUOverHWithIsotropicPairWeights) {
+  Couette plain;
+  plain.walls += "<viscosity_isotropy>off</viscosity_isotropy>";
+  const CouetteStress lattice = couette_stress(plain, "plain pair weights");
+  const double factor = lattice_shear_factor(plain.radius);
+  std::printf("    the lattice's moment against the continuum's: %.3f\n", factor);
+  EXPECT_NEAR(lattice.stress / lattice.layer, factor, 0.05 * factor);
+
+  const CouetteStress isotropic = couette_stress(Couette{}, "isotropic pair weights (default)");
+  EXPECT_NEAR(isotropic.stress / isotropic.expected, 1.0, 0.05);
+  EXPECT_NEAR(isotropic.stress / isotropic.layer, 1.0, 0.05);
+}
+
+// The isotropic pair weights keep the viscous pair forces central and equal and opposite, so a
+// free body of fluid keeps its momentum and angular momentum exactly, as with plain weights: two
+// slabs sliding past each other in zero gravity, without walls, XSPH (whose pair terms are not
+// central) off, explicit and implicit. Asserted over 0.1 s: momentum and angular momentum about
+// the origin within 1e-6 of sum m |v| and sum m |x| |v| (float rounding), and the kinetic energy
+// falling.
+TEST(Viscosity, IsotropicPairWeightsKeepMomentumAndAngularMomentum) {
+  for (const std::string method : {"explicit", "implicit"}) {
+    const double nu = method == "explicit" ? 2e-3 : 0.05;
+    const std::string text = fmt::format(
+        "<?xml version=\"1.0\"?>\n<sdf version=\"1.9\"><world name=\"slabs\">\n"
+        "  <gravity>0 0 0</gravity>\n"
+        "  <plugin filename=\"hydrolink\" name=\"hydrolink::Fluid\">\n"
+        "    <particle_radius>0.002</particle_radius><xsph>0</xsph>"
+        "<max_time_step>0.001</max_time_step>\n"
+        "    <viscosity_method>{0}</viscosity_method>"
+        "<viscosity_isotropy>on</viscosity_isotropy>\n"
+        "    <fluid name=\"oil\"><viscosity>{1}</viscosity>\n"
+        "      <block><min>0.01 0 0</min><max>0.05 0.024 0.016</max><velocity>0.1 0 0.02"
+        "</velocity></block>\n"
+        "      <block><min>0.01 0 0.016</min><max>0.05 0.024 0.032</max><velocity>-0.1 0 0"
+        "</velocity></block>\n"
+        "    </fluid>\n  </plugin>\n</world></sdf>\n",
+        method, nu);
+    auto world = driver::build_world(testing::load_text_world(text, "slabs_" + method));
+    const auto totals = [&] {
+      const sph::FluidParticles &p = world->fluid.particles();
+      Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
+      double scale = 0.0, arm = 0.0, energy = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 x = p.x[i].cast<double>(), v = p.v[i].cast<double>();
+        momentum += p.mass[i] * v, angular += p.mass[i] * x.cross(v);
+        scale += p.mass[i] * v.norm(), arm += p.mass[i] * x.norm() * v.norm();
+        energy += 0.5 * p.mass[i] * v.squaredNorm();
+      }
+      return std::tuple{momentum, angular, scale, arm, energy};
+    };
+    const auto [p0, l0, scale, arm, e0] = totals();
+    testing::run_in_memory(*world, 0.1, [](const driver::World &, const sph::StepStats &) {});
+    const auto [p1, l1, scale1, arm1, e1] = totals();
+    std::printf(
+        "  %s (%s): momentum change %.2e of sum m|v|, angular momentum change %.2e of "
+        "sum m|x||v|, kinetic energy %.4e -> %.4e J\n",
+        method.c_str(), viscosity_of(*world)->describe().c_str(), (p1 - p0).norm() / scale,
+        (l1 - l0).norm() / arm, e0, e1);
+    EXPECT_LT((p1 - p0).norm(), 1e-6 * scale);
+    EXPECT_LT((l1 - l0).norm(), 1e-6 * arm);
+    EXPECT_LT(e1, e0);
+  }
 }
 
 // <boundary_viscosity> nu_b sets how hard walls hold a fluid, here in the plane Couette layer
@@ -283,20 +358,21 @@ TEST(Viscosity, PlaneCouetteCarriesTheStressOfItsDiscreteLaplacian) {
 // at rest. The run at nu leaves it at its default, the fluid's own viscosity.
 TEST(Viscosity, BoundaryViscosityIsTheWallsNavierSlip) {
   const double ratios[] = {0.0, 1.0, 4.0, 16.0};  // nu_b / nu
-  double depth_over_gap[4];                      // U / (H du/dz) = (H' + 2 b) / H
+  double depth_over_gap[4];                       // U / (H du/dz) = (H' + 2 b) / H
   Couette c;
   c.walls = "";
   const double mu_u_a_h = 1000.0 * c.nu * c.speed * c.length * c.width / c.depth;
   for (int k = 0; k < 4; ++k) {
     // At nu, the default.
-    c.material = ratios[k] == 1.0 ? ""
-                                  : fmt::format("<boundary_viscosity>{}</boundary_viscosity>",
-                                                ratios[k] * c.nu);
+    c.material = ratios[k] == 1.0
+                     ? ""
+                     : fmt::format("<boundary_viscosity>{}</boundary_viscosity>", ratios[k] * c.nu);
     const Drag d = couette_drag(c, "couette_boundary_viscosity");
     const double rate = d.shear_rate * c.depth / d.velocity;  // du/dz over U/H
-    std::printf("  nu_b = %g nu: drag on the plate %.5f N, on the floor %.5f N (mu U A / H %.5f "
-                "N); du/dz %.4f U/H\n",
-                ratios[k], d.plate, d.floor, mu_u_a_h, rate);
+    std::printf(
+        "  nu_b = %g nu: drag on the plate %.5f N, on the floor %.5f N (mu U A / H %.5f "
+        "N); du/dz %.4f U/H\n",
+        ratios[k], d.plate, d.floor, mu_u_a_h, rate);
     if (ratios[k] == 0.0) {
       EXPECT_LT(std::abs(d.plate), 1e-3 * mu_u_a_h);
       EXPECT_LT(std::abs(rate), 1e-3);
@@ -309,9 +385,10 @@ TEST(Viscosity, BoundaryViscosityIsTheWallsNavierSlip) {
   const double per_inverse_nu = (depth_over_gap[1] - depth_over_gap[3]) / (1 - 1.0 / 16);
   const double predicted = depth_over_gap[3] + per_inverse_nu * (1.0 / 4 - 1.0 / 16);
   const double slip_at_nu = 0.5 * c.depth * per_inverse_nu;
-  std::printf("  (H' + 2 b) / H at nu_b = 4 nu: %.4f, Navier slip through nu and 16 nu: %.4f; "
-              "slip length b at nu_b = nu: %.2f mm\n",
-              depth_over_gap[2], predicted, 1e3 * slip_at_nu);
+  std::printf(
+      "  (H' + 2 b) / H at nu_b = 4 nu: %.4f, Navier slip through nu and 16 nu: %.4f; "
+      "slip length b at nu_b = nu: %.2f mm\n",
+      depth_over_gap[2], predicted, 1e3 * slip_at_nu);
   // More grip, less slip; and the slip length's 1 / nu_b within the discrete wall's 1 %.
   EXPECT_GT(depth_over_gap[1], depth_over_gap[2] + 0.05);
   EXPECT_GT(depth_over_gap[2], depth_over_gap[3] + 0.02);
@@ -327,10 +404,12 @@ TEST(Viscosity, BoundaryViscosityIsTheWallsNavierSlip) {
 // lengths, which cancels them. The walls are <wall_friction>no_slip.
 //
 // The torque falls short of the formula by 7 to 29 % depending on the resolution, not
-// converging (docs/validation.md, "Viscosity": the same shortfall of the Morris operator as in
-// plane Couette), so the 10 % is not asserted. The test asserts what holds: the steady
-// balance of the torques on cylinder and tube (the pair terms carry angular momentum exactly),
-// a torque proportional to the fluid's length, and the drive holding its speed under the load.
+// converging, so the 10 % is not asserted. It is not the bulk operator's anisotropy that
+// cuts plane Couette short: the isotropic pair weights, which take that to mu U / H, move this
+// torque by at most 3 points (docs/validation.md, "Viscosity"). The test asserts what holds: the
+// steady balance of the torques on cylinder and tube (the pair terms carry angular momentum
+// exactly), a torque proportional to the fluid's length, and the drive holding its speed under the
+// load.
 struct TaylorCouette {
   double inner = 0.02, outer = 0.04, length = 0.03;  // m
   double nu = 0.05, omega = 1.0;                     // m^2/s, rad/s

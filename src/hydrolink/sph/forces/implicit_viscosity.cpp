@@ -16,26 +16,41 @@ double dot(const std::vector<Vec3f> &a, const std::vector<Vec3f> &b) {
 
 }  // namespace
 
-void ImplicitViscosity::build_rhs_and_preconditioner(const StepContext &ctx) {
+template <class Weights>
+void ImplicitViscosity::build_rhs_and_preconditioner(const StepContext &ctx, const Weights &w) {
   const FluidParticles &p = ctx.particles;
   const float dt = ctx.dt, eps = epsilon_;
   const auto n = static_cast<std::int64_t>(p.size());
   b_.resize(n);
   inverse_diagonal_.resize(n);
+  first_pair_.resize(n + 1);
+  first_wall_pair_.resize(n + 1);
+  first_pair_[0] = first_wall_pair_[0] = 0;
+  for (std::int64_t i = 0; i < n; ++i) {
+    first_pair_[i + 1] = first_pair_[i] + ctx.neighbors.fluid.of(i).size();
+    first_wall_pair_[i + 1] = first_wall_pair_[i] + ctx.neighbors.boundary.of(i).size();
+  }
+  pair_coefficient_.resize(first_pair_[n]);
+  wall_coefficient_.resize(first_wall_pair_[n]);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3f xi = p.x[i];
     Eigen::Matrix3f diagonal = Eigen::Matrix3f::Zero();
+    float *c_pair = pair_coefficient_.data() + first_pair_[i];
     for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
       const Vec3f r = xi - p.x[q.j];
-      diagonal += morris_coefficient(pair_viscosity(p, i, q.j), r, eps, q.mass_grad_factor) *
-                  (r * r.transpose());
+      const float c = w.pair(i, q.j, r) *
+                      morris_coefficient(pair_viscosity(p, i, q.j), r, eps, q.mass_grad_factor);
+      *c_pair++ = c;
+      diagonal += c * (r * r.transpose());
     }
     Vec3f wall_velocity_term = Vec3f::Zero();
     const float wall = wall_viscosity(p, i, wall_nu_);
+    float *c_wall = wall_coefficient_.data() + first_wall_pair_[i];
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
       const Vec3f r = xi - ctx.boundary.x[q.b];
-      const float c = morris_coefficient(wall, r, eps, q.volume_grad_factor);
+      const float c = w.wall(i, r) * morris_coefficient(wall, r, eps, q.volume_grad_factor);
+      *c_wall++ = c;
       diagonal += c * (r * r.transpose());
       wall_velocity_term += (c * ctx.boundary.velocity[q.b].dot(r)) * r;
     }
@@ -49,35 +64,43 @@ void ImplicitViscosity::build_rhs_and_preconditioner(const StepContext &ctx) {
 void ImplicitViscosity::multiply(const StepContext &ctx, const std::vector<Vec3f> &v,
                                  std::vector<Vec3f> &y) const {
   const FluidParticles &p = ctx.particles;
-  const float dt = ctx.dt, eps = epsilon_;
+  const float dt = ctx.dt;
   const auto n = static_cast<std::int64_t>(p.size());
   y.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3f xi = p.x[i], vi = v[i];
     Vec3f a = Vec3f::Zero();
+    const float *c_pair = pair_coefficient_.data() + first_pair_[i];
     for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
       const Vec3f r = xi - p.x[q.j];
-      a += (morris_coefficient(pair_viscosity(p, i, q.j), r, eps, q.mass_grad_factor) *
-            (vi - v[q.j]).dot(r)) *
-           r;
+      a += (*c_pair++ * (vi - v[q.j]).dot(r)) * r;
     }
-    const float wall = wall_viscosity(p, i, wall_nu_);
+    const float *c_wall = wall_coefficient_.data() + first_wall_pair_[i];
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
       const Vec3f r = xi - ctx.boundary.x[q.b];
-      a += (morris_coefficient(wall, r, eps, q.volume_grad_factor) * vi.dot(r)) * r;
+      a += (*c_wall++ * vi.dot(r)) * r;
     }
     y[i] = p.mass[i] * (vi - dt * a);
   }
 }
 
-ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, std::vector<Vec3f> &warm_start,
+ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, const IsotropicWeights *weights,
+                                                 std::vector<Vec3f> &warm_start,
+                                                 std::vector<Vec3f> &iterate) {
+  return with_pair_weights(weights,
+                           [&](const auto &w) { return solve(ctx, w, warm_start, iterate); });
+}
+
+template <class Weights>
+ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, const Weights &w,
+                                                 std::vector<Vec3f> &warm_start,
                                                  std::vector<Vec3f> &iterate) {
   FluidParticles &p = ctx.particles;
   const std::size_t n = p.size();
   ImplicitViscosityResult result;
   if (n == 0) return result;
-  build_rhs_and_preconditioner(ctx);
+  build_rhs_and_preconditioner(ctx, w);
   const double b_norm = std::sqrt(dot(b_, b_));
   if (b_norm == 0.0) {  // everything at rest: v = 0 solves it exactly
     std::fill(p.v.begin(), p.v.end(), Vec3f::Zero());
@@ -112,10 +135,10 @@ ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, std::vector<V
                                 double((inverse_diagonal_[i] * b_[i]).squaredNorm()));
   });
   const auto relative_residual = [&] {
-    return std::sqrt(deterministic_sum(n, [&](std::size_t i) {
-                       return double(r_[i].squaredNorm()) / double(p.mass[i]);
-                     }) /
-                     scale);
+    return std::sqrt(
+        deterministic_sum(
+            n, [&](std::size_t i) { return double(r_[i].squaredNorm()) / double(p.mass[i]); }) /
+        scale);
   };
   double residual = relative_residual();
   while (residual > tolerance_ && result.iterations < max_iterations_) {

@@ -11,6 +11,7 @@
 // blocks (parallel.hpp) so that the result is the same for any thread count.
 #pragma once
 
+#include "hydrolink/sph/forces/isotropic_weights.hpp"
 #include "hydrolink/sph/step_context.hpp"
 
 #include <Eigen/Core>
@@ -27,8 +28,7 @@ struct ImplicitViscosityResult {
 
 class ImplicitViscosity {
  public:
-  ImplicitViscosity(float epsilon, std::vector<float> wall_nu, float tolerance,
-                    int max_iterations)
+  ImplicitViscosity(float epsilon, std::vector<float> wall_nu, float tolerance, int max_iterations)
       : epsilon_(epsilon),
         wall_nu_(std::move(wall_nu)),
         tolerance_(tolerance),
@@ -36,16 +36,22 @@ class ImplicitViscosity {
 
   // Replaces ctx.particles.v (the predicted velocities) by v* + dt a(v), v the solution, which
   // goes to `iterate` (the velocities the walls' reaction is taken at). warm_start holds the
-  // last step's v - v* on entry (zero on the first step) and this step's on return.
-  ImplicitViscosityResult solve(StepContext &ctx, std::vector<Vec3f> &warm_start,
-                                std::vector<Vec3f> &iterate);
+  // last step's v - v* on entry (zero on the first step) and this step's on return. The pair
+  // terms are weighed by `weights`, or not at all where it is null.
+  ImplicitViscosityResult solve(StepContext &ctx, const IsotropicWeights *weights,
+                                std::vector<Vec3f> &warm_start, std::vector<Vec3f> &iterate);
 
  private:
   // y = (M + dt L) v, the boundary velocities left out (they are in the right-hand side).
   void multiply(const StepContext &ctx, const std::vector<Vec3f> &v, std::vector<Vec3f> &y) const;
-  void build_rhs_and_preconditioner(const StepContext &ctx);
+  // Also keeps every pair's c_ij, weighed by w, for multiply().
+  template <class Weights>
+  void build_rhs_and_preconditioner(const StepContext &ctx, const Weights &w);
+  template <class Weights>
+  ImplicitViscosityResult solve(StepContext &ctx, const Weights &w, std::vector<Vec3f> &warm_start,
+                                std::vector<Vec3f> &iterate);
 
-  float epsilon_;        // 0.01 h^2
+  float epsilon_;               // 0.01 h^2
   std::vector<float> wall_nu_;  // per fluid: the wall term's viscosity (wall_viscosity())
   float tolerance_;
   int max_iterations_;
@@ -53,6 +59,9 @@ class ImplicitViscosity {
   // residual, search direction, its product, and the inverse diagonal blocks.
   std::vector<Vec3f> predicted_, b_, r_, z_, d_, q_;
   std::vector<Eigen::Matrix3f> inverse_diagonal_;
+  // c_ij of each particle's fluid and wall pairs, in pair order, from first_*[i] on.
+  std::vector<float> pair_coefficient_, wall_coefficient_;
+  std::vector<std::size_t> first_pair_, first_wall_pair_;
 };
 
 }  // namespace hydrolink::sph

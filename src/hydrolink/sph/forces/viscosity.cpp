@@ -35,6 +35,7 @@ std::vector<float> wall_viscosities(const FluidModel &m) {
 
 std::vector<std::string_view> viscosity_method_names() { return {"auto", "explicit", "implicit"}; }
 std::vector<std::string_view> wall_friction_names() { return {"plain", "no_slip"}; }
+std::vector<std::string_view> viscosity_isotropy_names() { return {"auto", "on", "off"}; }
 
 std::unique_ptr<Force> Viscosity::make(const FluidModel &model) {
   // The explicit bound holds for the stiffer of the two terms: between particles, and at walls.
@@ -70,31 +71,45 @@ Viscosity::Viscosity(const FluidModel &model, bool implicit, std::string reason)
       reason_(fmt::format("{}; wall term x {:.3g} ({} walls; no_slip: x {:.3g})", reason,
                           wall_friction_scale(model), model.parameters.choice(kWallFriction),
                           model.no_slip_scale)) {
+  const std::string isotropy = model.parameters.choice(kIsotropy);
+  if (isotropy == "on" || (isotropy == "auto" && implicit)) {
+    isotropic_.emplace(model);
+    reason_ += fmt::format("; isotropic pair weights (viscosity_isotropy {}, lambda {:.4g})",
+                           isotropy, isotropic_->lambda());
+  } else {
+    reason_ += fmt::format("; plain pair weights (viscosity_isotropy {})", isotropy);
+  }
   if (implicit)
-    implicit_.emplace(epsilon_, wall_nu_,
-                      static_cast<float>(model.parameters.number(kTolerance)),
+    implicit_.emplace(epsilon_, wall_nu_, static_cast<float>(model.parameters.number(kTolerance)),
                       static_cast<int>(model.parameters.number(kMaxIterations)));
 }
 
 void Viscosity::apply(StepContext &ctx) {
+  if (isotropic_) isotropic_->compute(ctx);  // the implicit solve's too
   if (implicit_) return;
   FluidParticles &p = ctx.particles;
   const float eps = epsilon_;
   const auto n = static_cast<std::int64_t>(p.size());
   seen_velocity_.assign(p.v.begin(), p.v.end());
+  with_pair_weights(weights(), [&](const auto &w) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3f xi = p.x[i], vi = p.v[i];
-    Vec3f a = Vec3f::Zero();
-    for (const FluidPair &q : ctx.neighbors.fluid.of(i))
-      a += morris_term(pair_viscosity(p, i, q.j), vi - p.v[q.j], xi - p.x[q.j], eps,
-                       q.mass_grad_factor);
-    const float wall = wall_viscosity(p, i, wall_nu_);
-    for (const BoundaryPair &q : ctx.neighbors.boundary.of(i))
-      a += morris_term(wall, vi - ctx.boundary.velocity[q.b], xi - ctx.boundary.x[q.b], eps,
-                       q.volume_grad_factor);
-    p.a[i] += kDimensionFactor * a;
-  }
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Vec3f xi = p.x[i], vi = p.v[i];
+      Vec3f a = Vec3f::Zero();
+      for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
+        const Vec3f r = xi - p.x[q.j];
+        a += w.pair(i, q.j, r) *
+             morris_term(pair_viscosity(p, i, q.j), vi - p.v[q.j], r, eps, q.mass_grad_factor);
+      }
+      const float wall = wall_viscosity(p, i, wall_nu_);
+      for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
+        const Vec3f r = xi - ctx.boundary.x[q.b];
+        a += w.wall(i, r) *
+             morris_term(wall, vi - ctx.boundary.velocity[q.b], r, eps, q.volume_grad_factor);
+      }
+      p.a[i] += kDimensionFactor * a;
+    }
+  });
 }
 
 void Viscosity::correct_velocity(StepContext &ctx) {
@@ -104,7 +119,7 @@ void Viscosity::correct_velocity(StepContext &ctx) {
   warm_start_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     warm_start_[i] = {(*components[0])[i], (*components[1])[i], (*components[2])[i]};
-  const ImplicitViscosityResult r = implicit_->solve(ctx, warm_start_, seen_velocity_);
+  const ImplicitViscosityResult r = implicit_->solve(ctx, weights(), warm_start_, seen_velocity_);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) (*components[k])[i] = warm_start_[i][k];
   ctx.stats.viscosity_iterations = r.iterations;
@@ -114,11 +129,13 @@ void Viscosity::correct_velocity(StepContext &ctx) {
 void Viscosity::add_boundary_reaction(const StepContext &ctx,
                                       std::vector<BoundaryImpulse> &impulses) const {
   const FluidParticles &p = ctx.particles;
-  add_pair_reactions(ctx, impulses, [&](std::size_t i, const BoundaryPair &q) -> Vec3f {
-    const Vec3f r = p.x[i] - ctx.boundary.x[q.b];
-    const Vec3f dv = seen_velocity_[i] - ctx.boundary.velocity[q.b];
-    return (p.mass[i] * ctx.dt * kDimensionFactor) *
-           morris_term(wall_viscosity(p, i, wall_nu_), dv, r, epsilon_, q.volume_grad_factor);
+  with_pair_weights(weights(), [&](const auto &w) {
+    add_pair_reactions(ctx, impulses, [&](std::size_t i, const BoundaryPair &q) -> Vec3f {
+      const Vec3f r = p.x[i] - ctx.boundary.x[q.b];
+      const Vec3f dv = seen_velocity_[i] - ctx.boundary.velocity[q.b];
+      return (w.wall(i, r) * p.mass[i] * ctx.dt * kDimensionFactor) *
+             morris_term(wall_viscosity(p, i, wall_nu_), dv, r, epsilon_, q.volume_grad_factor);
+    });
   });
 }
 

@@ -23,6 +23,7 @@
 
 #include "hydrolink/sph/forces/force.hpp"
 #include "hydrolink/sph/forces/implicit_viscosity.hpp"
+#include "hydrolink/sph/forces/isotropic_weights.hpp"
 
 #include <optional>
 
@@ -30,6 +31,7 @@ namespace hydrolink::sph {
 
 std::vector<std::string_view> viscosity_method_names();
 std::vector<std::string_view> wall_friction_names();
+std::vector<std::string_view> viscosity_isotropy_names();
 
 class Viscosity final : public Force {
  public:
@@ -73,7 +75,20 @@ class Viscosity final : public Force {
       "fluids slip along `plain` walls; docs/validation.md, \"Viscosity\").",
       Parameter::Kind::choice,
       &wall_friction_names};
-  static constexpr Parameter kTable[] = {kMethod, kTolerance, kMaxIterations, kWallFriction};
+  static constexpr Parameter kIsotropy{
+      "viscosity_isotropy",
+      "",
+      0,
+      {},
+      "Pair weights that make the viscosity the same in every direction of each particle's "
+      "neighbourhood (isotropic_weights.hpp): without them fluid on the cubic lattice carries "
+      "shear along its axes at 0.70 of its viscosity, and at 45 degrees at 1.44 (plane Couette "
+      "28 % short; docs/validation.md, \"Viscosity\"). `auto`: on with the implicit method, "
+      "where viscosity sets the flow; `on`; `off`.",
+      Parameter::Kind::choice,
+      &viscosity_isotropy_names};
+  static constexpr Parameter kTable[] = {kMethod, kTolerance, kMaxIterations, kWallFriction,
+                                         kIsotropy};
 
   static std::unique_ptr<Force> make(const FluidModel &model);
   Viscosity(const FluidModel &model, bool implicit, std::string reason);
@@ -89,12 +104,14 @@ class Viscosity final : public Force {
                              std::vector<BoundaryImpulse> &impulses) const override;
 
  private:
-  float epsilon_;        // 0.01 h^2 keeps the term finite for coincident particles
+  float epsilon_;               // 0.01 h^2 keeps the term finite for coincident particles
   std::vector<float> wall_nu_;  // per fluid: the wall term's viscosity (wall_viscosity())
-  std::string reason_;   // which method, and why
+  const IsotropicWeights *weights() const { return isotropic_ ? &*isotropic_ : nullptr; }
+  std::string reason_;  // which method, and why
   std::optional<ImplicitViscosity> implicit_;
-  std::vector<Vec3f> seen_velocity_;  // the velocities of this step's wall term
-  std::vector<Vec3f> warm_start_;     // implicit: v - v* of the last step, in the state arrays
+  std::optional<IsotropicWeights> isotropic_;  // <viscosity_isotropy>; none: every weight 1
+  std::vector<Vec3f> seen_velocity_;           // the velocities of this step's wall term
+  std::vector<Vec3f> warm_start_;  // implicit: v - v* of the last step, in the state arrays
 };
 
 }  // namespace hydrolink::sph
