@@ -85,7 +85,9 @@ Viscosity::Viscosity(const FluidModel &model, bool implicit, std::string reason)
 }
 
 void Viscosity::apply(StepContext &ctx) {
-  if (isotropic_) isotropic_->compute(ctx);  // the implicit solve's too
+  // The weights at this step's positions serve the explicit term, the implicit solve after the
+  // velocity prediction, and the walls' reaction.
+  if (isotropic_) isotropic_->compute(ctx);
   if (implicit_) return;
   FluidParticles &p = ctx.particles;
   const float eps = epsilon_;

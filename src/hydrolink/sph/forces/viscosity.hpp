@@ -8,7 +8,9 @@
 // enter with their boundary particles (their wall's velocity, mass rho0_i V_b) and the fluid's
 // <boundary_viscosity> (by default its <viscosity>), scaled by <wall_friction>: `plain` 1,
 // `no_slip` the scale of boundary/wall_friction.hpp. The kinematic viscosity nu_i is each
-// fluid's <viscosity> (its material).
+// fluid's <viscosity> (its material). With <viscosity_isotropy> on (by default wherever the
+// method is implicit) each pair's coefficient is weighed so that every particle's neighbourhood
+// carries shear alike in all directions (isotropic_weights.hpp).
 //
 // Two ways to integrate it, one for the whole world (a pair between two fluids must see one
 // method for its forces to stay equal and opposite):
