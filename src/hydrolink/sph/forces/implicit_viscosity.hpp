@@ -4,10 +4,10 @@
 //   v_i - dt a_i(v) = v*_i,   a_i(v) = sum_j c_ij (v_ij . x_ij) x_ij + sum_b c_ib ((v_i - v_b) .
 //   x_ib) x_ib
 // with the Laplacian of morris_laplacian.hpp (its pair coefficients weighed by
-// isotropic_weights.hpp where <viscosity_isotropy> is on) and v* the predicted velocities. Multiplied by m_i
-// the system is M + dt L with L a sum of symmetric positive semi-definite 3x3 pair blocks
-// (m_i c_ij = m_j c_ji), so it is symmetric positive definite for any dt: stable at any
-// viscosity. It is solved matrix-free by conjugate gradients with a 3x3 block-Jacobi
+// isotropic_weights.hpp where <viscosity_isotropy> is on) and v* the predicted velocities.
+// Multiplied by m_i the system is M + dt L with L a sum of symmetric positive semi-definite 3x3
+// pair blocks (m_i c_ij = m_j c_ji), so it is symmetric positive definite for any dt: stable at
+// any viscosity. It is solved matrix-free by conjugate gradients with a 3x3 block-Jacobi
 // preconditioner, warm-started from the last step's v - v*, with every reduction over fixed
 // blocks (parallel.hpp) so that the result is the same for any thread count.
 #pragma once
