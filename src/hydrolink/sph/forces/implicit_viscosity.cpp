@@ -88,14 +88,14 @@ void ImplicitViscosity::multiply(const StepContext &ctx, const std::vector<Vec3f
 ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, const IsotropicWeights *weights,
                                                  std::vector<Vec3f> &warm_start,
                                                  std::vector<Vec3f> &iterate) {
-  return with_pair_weights(weights,
-                           [&](const auto &w) { return solve(ctx, w, warm_start, iterate); });
+  return with_pair_weights(
+      weights, [&](const auto &w) { return solve_weighed(ctx, w, warm_start, iterate); });
 }
 
 template <class Weights>
-ImplicitViscosityResult ImplicitViscosity::solve(StepContext &ctx, const Weights &w,
-                                                 std::vector<Vec3f> &warm_start,
-                                                 std::vector<Vec3f> &iterate) {
+ImplicitViscosityResult ImplicitViscosity::solve_weighed(StepContext &ctx, const Weights &w,
+                                                         std::vector<Vec3f> &warm_start,
+                                                         std::vector<Vec3f> &iterate) {
   FluidParticles &p = ctx.particles;
   const std::size_t n = p.size();
   ImplicitViscosityResult result;

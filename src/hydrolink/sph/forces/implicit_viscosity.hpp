@@ -49,8 +49,9 @@ class ImplicitViscosity {
   template <class Weights>
   void build_rhs_and_preconditioner(const StepContext &ctx, const Weights &w);
   template <class Weights>
-  ImplicitViscosityResult solve(StepContext &ctx, const Weights &w, std::vector<Vec3f> &warm_start,
-                                std::vector<Vec3f> &iterate);
+  ImplicitViscosityResult solve_weighed(StepContext &ctx, const Weights &w,
+                                        std::vector<Vec3f> &warm_start,
+                                        std::vector<Vec3f> &iterate);
 
   float epsilon_;               // 0.01 h^2
   std::vector<float> wall_nu_;  // per fluid: the wall term's viscosity (wall_viscosity())

@@ -1,5 +1,7 @@
 #include "hydrolink/sph/forces/isotropic_weights.hpp"
 
+#include "hydrolink/sph/forces/morris_laplacian.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <variant>
@@ -66,6 +68,13 @@ Harmonic<T> harmonic_part(const std::array<T, 15> &moment) {
   return out;
 }
 
+// c_j of the moments for a pair at x with V_j grad_factor_j = volume_grad: the Laplacian's own
+// coefficient without its viscosity, sign turned so that c_j > 0 (the weights do not depend on
+// the moments' positive scale).
+float moment_coefficient(float volume_grad, const Vec3f &x, float epsilon) {
+  return -morris_coefficient(1.0f, x, epsilon, volume_grad);
+}
+
 // lambda over the rest lattice (spacing 2r; the support, 4r, reaches two spacings).
 float rest_lattice_lambda(const FluidModel &model, float epsilon) {
   const double spacing = model.diameter();
@@ -79,9 +88,9 @@ float rest_lattice_lambda(const FluidModel &model, float epsilon) {
               const Eigen::Vector3d x = spacing * Eigen::Vector3d(i, j, k);
               const double r = x.norm();
               if (r == 0.0 || r >= kernel.support()) continue;
-              const double c = -std::pow(spacing, 3) *
-                               kernel.gradient_factor(static_cast<float>(r)) /
-                               (x.squaredNorm() + epsilon);
+              const double c = moment_coefficient(static_cast<float>(std::pow(spacing, 3)) *
+                                                      kernel.gradient_factor(static_cast<float>(r)),
+                                                  x.cast<float>(), epsilon);
               neighbours.emplace_back(x, c);
               const auto xm = quartic_monomials<double>(x);
               for (int m = 0; m < 15; ++m) moment[m] += c * xm[m];
@@ -133,11 +142,11 @@ void IsotropicWeights::compute(const StepContext &ctx) {
     };
     for (const FluidPair &q : ctx.neighbors.fluid.of(i)) {
       const Vec3f x = p.x[i] - p.x[q.j];
-      add(x, -q.mass_grad_factor / p.density[q.j] / (x.squaredNorm() + eps));
+      add(x, moment_coefficient(q.mass_grad_factor / p.density[q.j], x, eps));
     }
     for (const BoundaryPair &q : ctx.neighbors.boundary.of(i)) {
       const Vec3f x = p.x[i] - ctx.boundary.x[q.b];
-      add(x, -q.volume_grad_factor / (x.squaredNorm() + eps));
+      add(x, moment_coefficient(q.volume_grad_factor, x, eps));
     }
     coefficients_[i] = from_moments(moment);
   }

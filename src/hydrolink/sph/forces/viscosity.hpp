@@ -106,10 +106,11 @@ class Viscosity final : public Force {
                              std::vector<BoundaryImpulse> &impulses) const override;
 
  private:
+  const IsotropicWeights *weights() const { return isotropic_ ? &*isotropic_ : nullptr; }
+
   float epsilon_;               // 0.01 h^2 keeps the term finite for coincident particles
   std::vector<float> wall_nu_;  // per fluid: the wall term's viscosity (wall_viscosity())
-  const IsotropicWeights *weights() const { return isotropic_ ? &*isotropic_ : nullptr; }
-  std::string reason_;  // which method, and why
+  std::string reason_;          // which method, and why
   std::optional<ImplicitViscosity> implicit_;
   std::optional<IsotropicWeights> isotropic_;  // <viscosity_isotropy>; none: every weight 1
   std::vector<Vec3f> seen_velocity_;           // the velocities of this step's wall term
