@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -120,6 +121,37 @@ TEST(Output, FramesIndexAndSummaryMatchTheSimulation) {
                           "max_density_error_percent", "mean_pressure_iterations"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_FALSE(summary.at("diverged").get<bool>());
+  fs::remove_all(out);
+}
+
+// A run into the folder of a longer earlier run removes that run's later frames, so that the
+// folder holds only frames of the run that wrote frames.csv; files not named as frames stay.
+TEST(Output, ARunIntoAnEarlierRunsFolderLeavesNoneOfItsFrames) {
+  const fs::path out = fs::temp_directory_path() / ("hydrolink_rerun_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const scene::WorldConfig config = testing::test_world("tiny_tank.sdf");
+  auto run_to = [&](double end_time) {
+    auto world = driver::build_world(config);
+    driver::RunOptions options;
+    options.end_time = end_time;  // rate 100
+    options.out = out;
+    driver::run(*world, options);
+  };
+  run_to(0.04);
+  ASSERT_TRUE(fs::exists(out / "fluid" / "fluid_000004.vtk"));
+  for (const char *kept : {"fluid/notes.txt", "fluid/fluid_4.vtk", "bodies/bodies_000009.txt"})
+    std::ofstream(out / kept) << "mine\n";
+  run_to(0.01);
+  std::vector<std::string> fluid, bodies;
+  for (const auto &e : fs::directory_iterator(out / "fluid")) fluid.push_back(e.path().filename());
+  for (const auto &e : fs::directory_iterator(out / "bodies"))
+    bodies.push_back(e.path().filename());
+  std::sort(fluid.begin(), fluid.end());
+  std::sort(bodies.begin(), bodies.end());
+  EXPECT_EQ(fluid, (std::vector<std::string>{"fluid_000000.vtk", "fluid_000001.vtk", "fluid_4.vtk",
+                                             "notes.txt"}));
+  EXPECT_EQ(bodies, (std::vector<std::string>{"bodies_000000.vtk", "bodies_000001.vtk",
+                                              "bodies_000009.txt"}));
   fs::remove_all(out);
 }
 

@@ -154,17 +154,20 @@ RunTotals run(World &world, const RunOptions &options, const StepObserver &obser
     frames->write(*snapshot_now(), totals.frames);
     totals.output_time += seconds_since(start);
   };
-  if (options.resume.empty() && world.fluid.time() > 0.0) {
-    // A world run before, in memory, goes on from its time: the next frame is the first after
-    // it (counting from frame 0 would ask for a step back in time).
-    totals.frames = static_cast<int>(std::floor(world.fluid.time() * rate + 1e-9)) + 1;
-  } else if (options.resume.empty()) {
-    write_frame();
-    ++totals.frames;
-  } else {
+  const bool fresh = options.resume.empty() && !(world.fluid.time() > 0.0);
+  if (!options.resume.empty()) {
     RunPosition position = load_checkpoint(options.resume, world);
     totals.frames = position.frames;
     if (frames) frames->restore(std::move(position.impulse_sums), position.interval);
+  } else if (!fresh) {
+    // A world run before, in memory, goes on from its time: the next frame is the first after
+    // it (counting from frame 0 would ask for a step back in time).
+    totals.frames = static_cast<int>(std::floor(world.fluid.time() * rate + 1e-9)) + 1;
+  }
+  if (frames) frames->remove_frames_from(totals.frames);
+  if (fresh) {
+    write_frame();
+    ++totals.frames;
   }
   // Checkpoint k is taken after the first step that reaches k * checkpoint_every.
   const double every = options.checkpoint_every;

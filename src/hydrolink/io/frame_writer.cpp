@@ -2,11 +2,14 @@
 
 #include "hydrolink/io/atomic_file.hpp"
 #include "hydrolink/io/bgeo.hpp"
+#include "hydrolink/io/output_error.hpp"
 #include "hydrolink/io/vtk.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 namespace hydrolink::io {
 namespace {
@@ -17,7 +20,35 @@ std::filesystem::path prepared(const std::filesystem::path &out) {
   return out;
 }
 
+// N when `name` is `stem`_N.vtk or .bgeo with N of six digits or more, as write() names frames;
+// -1 otherwise.
+int frame_number(const std::string &name, const std::string &stem) {
+  const std::size_t dot = name.rfind('.');
+  const std::string prefix = stem + "_";
+  if (dot == std::string::npos || !name.starts_with(prefix)) return -1;
+  const std::string ext = name.substr(dot);
+  const std::string digits = name.substr(prefix.size(), dot - std::min(dot, prefix.size()));
+  if ((ext != ".vtk" && ext != ".bgeo") || digits.size() < 6 || digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::stoi(digits);
+}
+
 }  // namespace
+
+void FrameWriter::remove_frames_from(int first) const {
+  for (const std::string stem : {"fluid", "bodies"}) {
+    const std::filesystem::path folder = out_ / stem;
+    std::error_code error;
+    std::vector<std::filesystem::path> stale;
+    for (std::filesystem::directory_iterator it(folder, error), end; !error && it != end;
+         it.increment(error))
+      if (frame_number(it->path().filename().string(), stem) >= first) stale.push_back(it->path());
+    for (const auto &file : stale)
+      if (!error) std::filesystem::remove(file, error);
+    if (error) throw OutputError(folder.string() + ": " + error.message());
+  }
+}
 
 FrameWriter::FrameWriter(const std::filesystem::path &out, const scene::WorldConfig &config)
     : out_(prepared(out)),

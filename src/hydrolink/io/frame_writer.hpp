@@ -28,6 +28,10 @@ class FrameWriter {
   // After every exchange: adds its wrenches, weighted by its time step, to the frame's mean.
   void add_exchange(std::span<const rigid::Wrench> wrenches, double dt);
   void write(const Snapshot &snapshot, int frame);
+  // Deletes the frame files an earlier run left in the same folder from frame `first` on
+  // (fluid/fluid_NNNNNN.vtk and .bgeo, bodies/bodies_NNNNNN.vtk), which would otherwise sit
+  // among this run's frames; other files are left alone.
+  void remove_frames_from(int first) const;
 
   // The bodies.csv means in progress (checkpoints): per link, the fluid's impulse since the
   // last frame (force: N s, torque: N m s, sums of wrench * dt), over interval() seconds.
