@@ -19,17 +19,10 @@ namespace {
 using testing::TankSpec;
 
 Eigen::Vector3d fluid_momentum(const driver::World &w) {
-  const auto &p = w.fluid.particles();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < p.size(); ++i) sum += double(p.mass[i]) * p.v[i].cast<double>();
-  return sum;
+  return testing::fluid_momentum(w.fluid.particles());
 }
 
-double fluid_mass(const driver::World &w) {
-  double m = 0.0;
-  for (float mi : w.fluid.particles().mass) m += mi;
-  return m;
-}
+double fluid_mass(const driver::World &w) { return testing::fluid_mass(w.fluid.particles()); }
 
 // A box dropped into the tank from above the water: walls and body push the fluid hard. For
 // every registered pressure solver, with every registered force on, in water and in two fluids

@@ -25,13 +25,11 @@ TEST(FreeFall, MomentumIsMgt) {
         if (air) config.fluids.at(0).material.set(sph::kVorticity.name, 1e-4);
         auto world = driver::build_world(config);
         const auto &p = world->fluid.particles();
-        double mass = 0.0;
-        for (float m : p.mass) mass += m;
+        const double mass = testing::fluid_mass(p);
         double worst = 0.0;
         Eigen::Vector3d from_air = Eigen::Vector3d::Zero();
         auto observe = [&](const driver::World &w, const sph::StepStats &s) {
-          Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
-          for (std::size_t i = 0; i < p.size(); ++i) momentum += p.mass[i] * p.v[i].cast<double>();
+          const Eigen::Vector3d momentum = testing::fluid_momentum(p);
           from_air += s.air_impulse;
           const Eigen::Vector3d expected = mass * config.gravity * w.fluid.time() + from_air;
           worst = std::max(worst, (momentum - expected).norm() / expected.norm());

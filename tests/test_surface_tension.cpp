@@ -125,6 +125,7 @@ TEST(SurfaceTension, ProlateDropOscillatesAtRayleighsFrequency) {
     const double lamb =
         5.0 * world->fluid.model().materials[0].viscosity / (drop_radius * drop_radius);
     std::FILE *csv = std::fopen("rayleigh_drop.csv", "w");
+    ASSERT_NE(csv, nullptr);
     std::fprintf(csv, "t,deformation,rayleigh\n");
     for (std::size_t k = 0; k < t.size(); ++k)
       std::fprintf(csv, "%.5f,%.5f,%.5f\n", t[k], A[k] / A[0],
@@ -226,12 +227,8 @@ TEST(SurfaceTension, KeepsMomentumInZeroGravityAndInFreeFall) {
       for (std::size_t i = 0; i < p.size(); ++i) speed = std::max(speed, double(p.v[i].norm()));
     });
     const sph::FluidParticles &p = world->fluid.particles();
-    Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
-    double mass = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      momentum += double(p.mass[i]) * p.v[i].cast<double>();
-      mass += p.mass[i];
-    }
+    const Eigen::Vector3d momentum = testing::fluid_momentum(p);
+    const double mass = testing::fluid_mass(p);
     const double t = world->fluid.time();
     const Eigen::Vector3d expected_velocity(0.0, 0.0, -g * t);
     const Eigen::Vector3d drift = centre_of_mass(p) - start;
@@ -242,7 +239,9 @@ TEST(SurfaceTension, KeepsMomentumInZeroGravityAndInFreeFall) {
         g, speed, drift.norm(), velocity_error);
     EXPECT_GT(speed, 0.01);  // the drop does move
     EXPECT_LT(velocity_error, 1e-6 * std::max(1.0, g * t));
-    if (g == 0.0) EXPECT_LT(drift.norm(), 1e-6 * R);
+    if (g == 0.0) {
+      EXPECT_LT(drift.norm(), 1e-6 * R);
+    }
   }
 }
 

@@ -51,14 +51,10 @@ TEST(Vorticity, RigidRotationSpinsTheParticlesAtItsRate) {
   const Eigen::Vector3d centre = Eigen::Vector3d::Constant(side / 2);
   spin(*world, rate, centre);
   const auto &p = world->fluid.particles();
-  double mass = 0.0;
-  for (float m : p.mass) mass += m;
+  const double mass = testing::fluid_mass(p);
   double worst_momentum = 0.0;
   testing::run_in_memory(*world, 0.3, [&](const driver::World &, const sph::StepStats &) {
-    Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < p.size(); ++i)
-      momentum += double(p.mass[i]) * p.v[i].cast<double>();
-    worst_momentum = std::max(worst_momentum, momentum.norm());
+    worst_momentum = std::max(worst_momentum, testing::fluid_momentum(p).norm());
   });
   const sph::Vorticity &stage = vorticity_stage(*world);
   // The cube's centre of mass stays put (no net force), so the inner region is measured there.

@@ -5,6 +5,8 @@
 #include "hydrolink/driver/run.hpp"
 #include "hydrolink/scene/load_world.hpp"
 
+#include <Eigen/Core>
+
 #include <functional>
 #include <string>
 
@@ -21,6 +23,18 @@ inline driver::RunTotals run_in_memory(driver::World &world, double end_time,
   options.end_time = end_time;
   options.write_frames = false;
   return driver::run(world, options, observer);
+}
+
+// The fluid's momentum sum_i m_i v_i (kg m/s) and mass (kg), summed in particle order in double.
+inline Eigen::Vector3d fluid_momentum(const sph::FluidParticles &p) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) sum += double(p.mass[i]) * p.v[i].cast<double>();
+  return sum;
+}
+inline double fluid_mass(const sph::FluidParticles &p) {
+  double sum = 0.0;
+  for (const float m : p.mass) sum += m;
+  return sum;
 }
 
 }  // namespace hydrolink::testing
