@@ -27,7 +27,8 @@ int frame_number(const std::string &name, const std::string &stem) {
   const std::string prefix = stem + "_";
   if (dot == std::string::npos || !name.starts_with(prefix)) return -1;
   const std::string ext = name.substr(dot);
-  const std::string digits = name.substr(prefix.size(), dot - std::min(dot, prefix.size()));
+  // The prefix holds no dot, so the last one comes after it.
+  const std::string digits = name.substr(prefix.size(), dot - prefix.size());
   if ((ext != ".vtk" && ext != ".bgeo") || digits.size() < 6 || digits.size() > 9 ||
       !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return -1;
