@@ -67,6 +67,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/boundary/shape_mesh.cpp
   src/hydrolink/boundary/moving_boundary.cpp
   src/hydrolink/boundary/solid_boundary.cpp
+  src/hydrolink/boundary/solid_contact.cpp
   src/hydrolink/boundary/boundary_set.cpp
   src/hydrolink/rigid/factory.cpp
   src/hydrolink/rigid/gz/compiled_sdf.cpp

@@ -87,7 +87,7 @@ int run_command(const RunArgs &args) {
     throw InputError(fmt::format("--out {}: exists and is not a directory", args.out));
   const scene::WorldConfig config = scene::load_world(args.world, args.max_particles);
   auto world = driver::build_world(config);
-  for (const std::string &w : config.warnings) fmt::print(stderr, "warning: {}\n", w);
+  for (const std::string &w : world->config.warnings) fmt::print(stderr, "warning: {}\n", w);
   driver::RunOptions options;
   options.end_time = args.until.value_or(config.end_time);
   options.out = args.out;

@@ -19,7 +19,8 @@ constexpr double kG = 9.81;
 struct Bar {
   Eigen::Vector3i cells{40, 4, 4};  // particles along x, y, z
   double spacing = 0.005;
-  double young = 5e6, poisson = 0.3, density = 1000.0, damping = 0.0, grid_damping = 0.0;
+  double young = 5e6, poisson = 0.3, density = 1000.0, damping = 0.0, grid_damping = 0.0,
+         step_dissipation = 0.0;
   int held_layers = 2;  // the first layers along x are clamped
   Vec3 velocity = Vec3::Zero();
 
@@ -39,8 +40,8 @@ ElasticSolids make_bar(const Bar &bar) {
         held.push_back(i < bar.held_layers);
       }
   const ElasticSolids::Body body{
-      "bar",       0,           rest.size(), bar.density, bar.young,
-      bar.poisson, bar.damping, 0.1,         1e-6,        bar.grid_damping};
+      "bar",       0,   rest.size(), bar.density,      bar.young,           bar.poisson,
+      bar.damping, 0.1, 1e-6,        bar.grid_damping, bar.step_dissipation};
   const std::vector<Vec3> velocity(rest.size(), bar.velocity);
   return ElasticSolids({body}, rest, velocity, held, d, CubicKernel(static_cast<float>(2.0 * d)));
 }
@@ -131,9 +132,11 @@ Swing swing(Bar bar) {
   if (upward.size() < 9) return {};
   const double f = (upward.size() - 1) / (upward.back() - upward.front());
   std::printf(
-      "grid damping %.2g: first bending frequency %.4g Hz, Euler-Bernoulli %.4g Hz (%+.1f %%); "
+      "grid damping %.2g, step dissipation %.2g: first bending frequency %.4g Hz, Euler-Bernoulli "
+      "%.4g Hz (%+.1f %%); "
       "swing %.4g mm in the first period, %.4g mm in the last\n",
-      bar.grid_damping, f, f1, 100.0 * (f / f1 - 1.0), 1e3 * peaks[1], 1e3 * peaks.back());
+      bar.grid_damping, bar.step_dissipation, f, f1, 100.0 * (f / f1 - 1.0), 1e3 * peaks[1],
+      1e3 * peaks.back());
   // A spring released at its unloaded length under gravity swings down to twice its sag, where
   // it holds 2 k sag^2, four times the swing's energy k sag^2 / 2.
   const Swing out{f, f1, peaks[1], peaks.back(), energy() - start, 0.25 * most_elastic};
@@ -153,16 +156,19 @@ TEST(Elastic, CantileverSwingsAtItsFirstBendingFrequency) {
   EXPECT_GE(s.last, 0.98 * s.first);
 }
 
-// With the default grid damping, which is there for the particle-scale vibrations, the bending
-// (resolved by 40 particles along, 4 across) keeps its frequency and loses less than 10 % of its
-// swing over 10 periods.
-TEST(Elastic, GridDampingSparesTheBending) {
+// With the default grid damping and step dissipation, which are there for the particle-scale
+// vibrations, the bending (resolved by 40 particles along, 4 across, and 100 steps a period)
+// keeps its frequency and loses less than 25 % of its swing over 10 periods: a damping ratio
+// below 0.5 %, a tenth of rubber's own (2 to 5 %). It loses 18 %, 3 % of it to the grid
+// damping.
+TEST(Elastic, DefaultDampingSparesTheBending) {
   Bar bar;
   bar.grid_damping = kGridDamping.fallback;
+  bar.step_dissipation = kStepDissipation.fallback;
   const Swing s = swing(bar);
   EXPECT_NEAR(s.frequency / s.expected, 1.0, 0.10);
   EXPECT_LE(s.last, s.first);
-  EXPECT_GE(s.last, 0.9 * s.first);
+  EXPECT_GE(s.last, 0.75 * s.first);
 }
 
 // A bar hanging from its clamped top stretches under its weight, eps_x = rho g (L - x) / E, and

@@ -88,8 +88,7 @@ TEST(SolidInFluid, LightCubeFloatsAtItsDraft) {
 }
 
 // A cube of 2000 kg/m^3 released with its bottom on the surface sinks, its weight less its
-// buoyancy (half its weight) pulling it down: within 0.2 s it is under water, going down. (It
-// does not stop at the floor: solids do not touch walls yet.)
+// buoyancy (half its weight) pulling it down: within 0.2 s it is under water, going down.
 TEST(SolidInFluid, HeavyCubeSinks) {
   const TankSpec tank;
   const Eigen::Vector3d size(0.06, 0.06, 0.03);

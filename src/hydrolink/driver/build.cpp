@@ -75,42 +75,70 @@ sph::FluidParticles fill_fluids(const scene::WorldConfig &config, const sph::Any
   return p;
 }
 
+// Whether a point lies inside one of `walls` or within half a radius of it, as remove_overlaps
+// tells for the fluid.
+auto in_walls(const std::vector<scene::Collision> &walls, double radius) {
+  std::vector<std::pair<boundary::ShapeDistance, scene::Pose>> distance;
+  for (const scene::Collision &c : walls) distance.emplace_back(c.shape, c.pose.inverse());
+  return [distance = std::move(distance), radius](const Vec3 &x) {
+    return std::any_of(distance.begin(), distance.end(), [&](const auto &d) {
+      return d.first(d.second * x, 0.5 * radius) < 0.5 * radius;
+    });
+  };
+}
+
 // Each solid's shapes on the fluid's lattice, its particles inside an <attach> region held.
+// Free particles that start in a static wall are removed, with a warning: the walls would throw
+// them out at the first step.
 sph::ElasticSolids make_solids(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
-                               double radius) {
+                               double radius, std::vector<std::string> &warnings) {
   std::vector<sph::ElasticSolids::Body> bodies;
   std::vector<Vec3> rest, velocity;
   std::vector<std::uint8_t> held;
+  const auto in_a_wall = in_walls(config.static_collisions, radius);
   for (const scene::SolidConfig &solid : config.solids) {
-    const std::size_t first = rest.size();
+    std::vector<Vec3> points, speeds;
     for (const scene::FluidShape &s : solid.shapes)
       for (const Vec3 &x : shape_points(s, radius)) {
-        rest.push_back(x);
-        velocity.push_back(s.bounds.velocity);
+        points.push_back(x);
+        speeds.push_back(s.bounds.velocity);
       }
-    if (rest.size() == first)
-      throw InputError(
-          fmt::format("{}: <solid>: solid '{}' holds no particle (its shapes must be at "
-                      "least 2 * particle_radius = {} m on every axis)",
-                      solid.location, solid.name, 2.0 * radius));
-    held.resize(rest.size(), 0);
+    std::vector<std::uint8_t> holds(points.size(), 0);
     for (const scene::SolidAttachment &a : solid.attachments) {
       const auto in_region = inside(a.shape, a.pose, radius);
       std::size_t count = 0;
-      for (std::size_t i = first; i < rest.size(); ++i)
-        if (in_region(rest[i])) {
-          held[i] = 1;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (in_region(points[i])) {
+          holds[i] = 1;
           ++count;
         }
       if (count == 0)
         throw InputError(fmt::format("{}: <attach>: the region holds no particle of solid '{}'",
                                      a.location, solid.name));
     }
+    const std::size_t first = rest.size();
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (holds[i] || !in_a_wall(points[i])) {
+        rest.push_back(points[i]);
+        velocity.push_back(speeds[i]);
+        held.push_back(holds[i]);
+      }
+    if (rest.size() == first)
+      throw InputError(
+          fmt::format("{}: <solid>: solid '{}' holds no particle (its shapes must be at "
+                      "least 2 * particle_radius = {} m on every axis, outside static walls)",
+                      solid.location, solid.name, 2.0 * radius));
+    if (const std::size_t removed = points.size() - (rest.size() - first); removed > 0)
+      warnings.push_back(fmt::format(
+          "{}: <solid>: {} of the {} particles of solid '{}' start inside a static collision "
+          "and were removed",
+          solid.location, removed, points.size(), solid.name));
     const ParameterValues &m = solid.material;
     bodies.push_back({solid.name, first, rest.size() - first, m.number(sph::kSolidDensity),
                       m.number(sph::kYoungModulus), m.number(sph::kPoissonRatio),
                       m.number(sph::kSolidDamping), m.number(sph::kZeroEnergyStiffness),
-                      m.number(sph::kSolidTolerance), m.number(sph::kGridDamping)});
+                      m.number(sph::kSolidTolerance), m.number(sph::kGridDamping),
+                      m.number(sph::kStepDissipation)});
   }
   if (rest.empty()) return {};
   return sph::ElasticSolids(std::move(bodies), std::move(rest), std::move(velocity),
@@ -275,7 +303,8 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   const sph::AnyKernel model_kernel = model.kernel;
   model.no_slip_scale =
       static_cast<float>(boundary::wall_friction_scale(model.kernel, 2.0 * r, spacing));
-  sph::ElasticSolids solids = make_solids(config, model.kernel, r);
+  std::vector<std::string> warnings = config.warnings;
+  sph::ElasticSolids solids = make_solids(config, model.kernel, r, warnings);
   boundary::BoundarySet boundary(
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel),
@@ -294,6 +323,9 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                 removed_by_links,
                 removed_by_solids,
                 std::move(solids)});
+  world->config.warnings = std::move(warnings);
+  // ShapeDistance keeps a pointer to its shape: the world's own copy of the collisions.
+  world->solid_walls = boundary::WallContact(world->config.static_collisions, r);
   // Boundaries in place before the first step, for `info` and the first frame.
   if (world->rigid) {
     world->rigid->read_links(world->exchange.links);
@@ -312,6 +344,7 @@ const sph::StepStats &World::step(double max_dt) {
   // The solids' CFL condition, as the fluid's: no particle moves more than cfl 2 r in a step.
   const double speed = solids.max_speed();
   if (speed > 0.0) max_dt = std::min(max_dt, model.cfl * model.diameter() / speed);
+  max_dt = solid_walls.approach_time_step(solids, max_dt);
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -330,7 +363,7 @@ const sph::StepStats &World::step(double max_dt) {
   const std::vector<Vec3> &on_boundary = fluid.particle_impulses();
   fluid_impulse.assign(solids.size(), Vec3::Zero());
   for (std::size_t i = 0; i < order.size(); ++i) fluid_impulse[order[i]] = on_boundary[i];
-  solids.step(stats.dt, config.gravity, fluid_impulse);
+  solids.step(stats.dt, config.gravity, fluid_impulse, solid_walls.walls());
   solid_seconds += seconds_since(start);
   const double after = solids.max_speed();
   if (!(after <= model.speed_limit()))

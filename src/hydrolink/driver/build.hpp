@@ -3,6 +3,7 @@
 #pragma once
 
 #include "hydrolink/boundary/boundary_set.hpp"
+#include "hydrolink/boundary/solid_contact.hpp"
 #include "hydrolink/control/controllers.hpp"
 #include "hydrolink/coupling/exchange.hpp"
 #include "hydrolink/rigid/rigid_world.hpp"
@@ -29,10 +30,12 @@ struct World {
   double solid_seconds = 0.0;  // wall-clock, in the solids' steps
 
   // One exchange (fluid step and rigid sub-steps) no longer than max_dt, then the solids' step
-  // over the same dt, under the fluid's impulse on each of their particles.
+  // over the same dt, under the fluid's impulse on each of their particles, and their contact
+  // with the static walls.
   const sph::StepStats &step(double max_dt);
 
-  std::vector<Vec3> fluid_impulse{};  // scratch of step(), per solid particle
+  boundary::WallContact solid_walls{};  // the static walls, as the solids touch them
+  std::vector<Vec3> fluid_impulse{};    // scratch of step(), per solid particle
 };
 
 // Boundary particles are this many fluid particle diameters apart.

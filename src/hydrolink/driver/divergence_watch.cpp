@@ -83,6 +83,7 @@ DivergenceWatch::Energies DivergenceWatch::measure(const World &world) {
 
 void DivergenceWatch::check(const World &world, const sph::StepStats &stats) {
   check_walls(world);
+  check_solid_walls(world);
   const Energies now = measure(world);
   check_energy(world, stats, now);
   check_energy_budget(world, stats, now);
@@ -105,26 +106,46 @@ void DivergenceWatch::check_walls(const World &world) const {
     bool near_wall = false;
     for (const sph::BoundaryPair &q : n.boundary.of(i)) near_wall |= view.owner[q.b] == 0;
     if (!near_wall) continue;
-    const Vec3 x = p.x[i].cast<double>();
-    for (std::size_t k = 0; k < walls_.size(); ++k)
-      if (walls_[k](to_wall_[k] * x, r) < -r) {
-        std::int64_t seen = first.load();
-        while (i < seen && !first.compare_exchange_weak(seen, i)) {
-        }
-        break;
-      }
+    if (wall_holding(p.x[i].cast<double>(), r) == walls_.size()) continue;
+    std::int64_t seen = first.load();
+    while (i < seen && !first.compare_exchange_weak(seen, i)) {
+    }
   }
   if (first.load() == count) return;
   const std::int64_t i = first.load();
-  const Vec3 x = p.x[i].cast<double>();
+  throw_inside(world, fmt::format("fluid particle {}", p.id[i]), p.x[i].cast<double>());
+}
+
+// Free solid particles: the walls keep them a radius out, so one a radius inside has gone
+// through (a step too long for its speed).
+void DivergenceWatch::check_solid_walls(const World &world) const {
+  if (walls_.empty()) return;
+  const sph::ElasticSolids &s = world.solids;
+  const double r = world.fluid.model().particle_radius;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (!s.held()[i] && wall_holding(s.x()[i], r) < walls_.size())
+      throw_inside(world,
+                   fmt::format("particle {} of solid '{}'", i - s.bodies()[s.body_of()[i]].first,
+                               s.bodies()[s.body_of()[i]].name),
+                   s.x()[i]);
+}
+
+std::size_t DivergenceWatch::wall_holding(const Vec3 &x, double r) const {
   std::size_t k = 0;
-  while (k + 1 < walls_.size() && !(walls_[k](to_wall_[k] * x, r) < -r)) ++k;
+  while (k < walls_.size() && !(walls_[k](to_wall_[k] * x, r) < -r)) ++k;
+  return k;
+}
+
+void DivergenceWatch::throw_inside(const World &world, const std::string &what,
+                                   const Vec3 &x) const {
+  const double r = world.fluid.model().particle_radius;
+  const std::size_t k = wall_holding(x, r);
   const scene::Collision &c = world.config.static_collisions[k];
   throw sph::DivergenceError(
       world.fluid.time(), "wall",
-      fmt::format("fluid particle {} at ({:.4g}, {:.4g}, {:.4g}) m is {:.3g} m inside the static "
-                  "collision '{}' of model '{}' ({}), deeper than one particle radius ({:.3g} m)",
-                  p.id[i], x.x(), x.y(), x.z(), -walls_[k](to_wall_[k] * x), c.name, c.model,
+      fmt::format("{} at ({:.4g}, {:.4g}, {:.4g}) m is {:.3g} m inside the static collision '{}' "
+                  "of model '{}' ({}), deeper than one particle radius ({:.3g} m)",
+                  what, x.x(), x.y(), x.z(), -walls_[k](to_wall_[k] * x), c.name, c.model,
                   c.location, r));
 }
 

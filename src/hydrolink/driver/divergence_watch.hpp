@@ -1,6 +1,7 @@
 // Checks after every exchange for blow-ups that the time step stage's speed check cannot see
 // (that one only trips past cfl * 2 r / min_time_step, hundreds of m/s at the defaults):
-//   wall:      a fluid particle deeper than one particle radius inside a static collision;
+//   wall:      a fluid particle, or a free solid particle, deeper than one particle radius
+//              inside a static collision;
 //   energy:    the fluid's kinetic energy growing faster than gravity, the moving bodies and the
 //              emitters can supply (over windows of kEnergyWindow simulated seconds);
 //   energy budget: the fluid's mechanical energy, over the whole run (from the watch's start),
@@ -14,6 +15,7 @@
 #include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/driver/build.hpp"
 
+#include <string>
 #include <vector>
 
 namespace hydrolink::driver {
@@ -29,6 +31,10 @@ class DivergenceWatch {
 
  private:
   void check_walls(const World &world) const;
+  void check_solid_walls(const World &world) const;
+  // The first static collision that x is more than r inside, or walls_.size().
+  std::size_t wall_holding(const Vec3 &x, double r) const;
+  [[noreturn]] void throw_inside(const World &world, const std::string &what, const Vec3 &x) const;
   struct Energies {
     double kinetic = 0.0, mechanical = 0.0;  // of the fluid, J
     double gravity_power = 0.0;              // on the fluid, W

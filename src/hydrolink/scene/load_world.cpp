@@ -557,12 +557,12 @@ void read_solids(const PluginElement &plugin, WorldConfig &config) {
   if (config.fluids.empty() && config.solids.empty()) plugin.fail_missing("fluid");
 }
 
-// Nor do they touch walls and links yet: worth a warning where the world has any.
+// Solids do not touch moving links yet: worth a warning where the world has any.
 void warn_solids_pass_through(WorldConfig &config) {
-  if (config.solids.empty() || (config.static_collisions.empty() && config.links.empty())) return;
+  if (config.solids.empty() || config.links.empty()) return;
   config.warnings.push_back(config.solids.front().location +
-                            ": <solid>: solids do not touch walls or moving links yet (they pass "
-                            "through them); only their <attach> regions hold them");
+                            ": <solid>: solids do not touch moving links yet (they pass "
+                            "through them)");
 }
 
 void read_air(const PluginElement &air, AirConfig &out) {

@@ -11,9 +11,6 @@
 namespace hydrolink::sph {
 namespace {
 
-// The trapezoidal rule's weight of the stiffness (Newmark's beta, average acceleration).
-constexpr double kTrapezoid = 0.25;
-
 // F = R S, R the rotation closest to F (its polar factor; a proper rotation also when F is
 // inverted), and how R turns with F: dR = R [w]x for w = J axial(skew(R^T dF)), J = 2 (tr S I -
 // S)^-1 (McAdams et al. 2011). J is taken with S's stretches raised to 1/2, which bounds it
@@ -80,9 +77,11 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
   reference_ = make_reference(rest_, body_of_, volume(), kernel);
   for (auto *a : {&deformation_, &rotation_, &sensitivity_, &stress_})
     a->assign(n, Mat3::Identity());
-  for (auto *a : {&force_, &previous_, &rhs_, &residual_, &direction_, &product_, &preconditioned_})
+  for (auto *a :
+       {&force_, &previous_, &rhs_, &residual_, &direction_, &product_, &preconditioned_, &normal_})
     a->assign(n, Vec3::Zero());
   compression_.assign(n, 0.0);
+  freedom_.assign(n, Freedom::free);
   // A Jacobi preconditioner: the diagonal of the elastic Hessian's mu and zero-energy parts,
   // scaled to the full stiffness 2 mu + lambda; exactness does not matter, only that it is
   // positive and near the true diagonal.
@@ -168,37 +167,42 @@ void ElasticSolids::forces(const Body &b, std::span<const Vec3> y, bool affine, 
   }
 }
 
-ElasticSolids::Stats ElasticSolids::solve(const Body &b, double dt, const Vec3 &gravity,
-                                          std::span<const Vec3> impulse) {
-  const std::size_t first = b.first, n = b.count;
-  const double inertia = 1.0 + b.damping * dt;
-  const double stiffness = kTrapezoid * dt * dt + b.stiffness_damping(spacing_) * dt;
-  rotations(b);
-  forces(b, x_, true, force_);
-  forces(b, v_, false, product_);  // -K v
-  for (std::size_t i = first; i < first + n; ++i) {
-    previous_[i] = v_[i];
-    if (held_[i]) {
-      rhs_[i].setZero();
-      continue;
-    }
-    rhs_[i] = mass_[i] * v_[i] + dt * (force_[i] + mass_[i] * gravity) +
-              kTrapezoid * dt * dt * product_[i];
-    if (!impulse.empty()) rhs_[i] += impulse[i];
+Vec3 ElasticSolids::filter(std::size_t i, const Vec3 &y) const {
+  switch (freedom_[i]) {
+    case Freedom::free:
+      return y;
+    case Freedom::along:
+      return y - normal_[i].dot(y) * normal_[i];
+    case Freedom::none:
+      break;
   }
-  // A u = M (1 + c dt) u + (dt^2 / 4 + beta dt) K u on the free particles; held ones stay at
-  // zero.
+  return Vec3::Zero();
+}
+
+ElasticSolids::Scheme ElasticSolids::scheme(const Body &b, double dt) const {
+  const double theta = b.theta();
+  return {dt, theta, 1.0 + b.damping * dt,
+          theta * theta * dt * dt + b.stiffness_damping(spacing_) * dt};
+}
+
+// A v' = rhs on the particles' free directions (Baraff & Witkin 1998's filtered conjugate
+// gradients: the residual and every direction are filtered, so v' keeps the filtered
+// components v_ starts with). A u = M (1 + c dt) u + (theta^2 dt^2 + beta dt) K u.
+ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Scheme &s) {
+  const std::size_t first = b.first, n = b.count;
+  const double inertia = s.inertia, stiffness = s.stiffness;
   const auto apply = [&](std::span<const Vec3> u, std::span<Vec3> out) {
     forces(b, u, false, out);
     for (std::size_t i = first; i < first + n; ++i)
-      out[i] = held_[i] ? Vec3::Zero() : Vec3(mass_[i] * inertia * u[i] - stiffness * out[i]);
+      out[i] = filter(i, mass_[i] * inertia * u[i] - stiffness * out[i]);
   };
   const auto precondition = [&] {
     for (std::size_t i = first; i < first + n; ++i)
-      preconditioned_[i] = residual_[i] / (mass_[i] * inertia + stiffness * diagonal_[i]);
+      preconditioned_[i] =
+          filter(i, residual_[i] / (mass_[i] * inertia + stiffness * diagonal_[i]));
   };
   apply(v_, product_);
-  for (std::size_t i = first; i < first + n; ++i) residual_[i] = rhs_[i] - product_[i];
+  for (std::size_t i = first; i < first + n; ++i) residual_[i] = filter(i, rhs_[i]) - product_[i];
   const double rhs_norm = std::sqrt(dot(residual_, residual_, first, n));
   Stats stats;
   const int max_iterations = static_cast<int>(std::max<std::size_t>(100, 3 * n));
@@ -222,14 +226,85 @@ ElasticSolids::Stats ElasticSolids::solve(const Body &b, double dt, const Vec3 &
     rz = rz_next;
     ++stats.iterations;
   }
-  for (std::size_t i = first; i < first + n; ++i) x_[i] += 0.5 * dt * (previous_[i] + v_[i]);
   return stats;
 }
 
-void ElasticSolids::step(double dt, const Vec3 &gravity, std::span<const Vec3> impulse) {
+void ElasticSolids::start_contacts(const Body &b, const Walls &walls) {
+  const double radius = 0.5 * spacing_, skin = 1.01 * radius;
+  for (std::size_t i = b.first; i < b.first + b.count; ++i) {
+    freedom_[i] = held_[i] ? Freedom::none : Freedom::free;
+    if (held_[i] || !walls) continue;
+    if (const auto touch = walls(x_[i], skin); touch && touch->distance < skin) {
+      freedom_[i] = Freedom::along;
+      normal_[i] = touch->normal;
+      v_[i] = filter(i, v_[i]);
+    }
+  }
+}
+
+bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls &walls) {
+  if (!walls) return false;
+  const double radius = 0.5 * spacing_;
+  forces(b, v_, false, product_);  // -K v'
+  bool changed = false;
+  for (std::size_t i = b.first; i < b.first + b.count; ++i) {
+    if (freedom_[i] == Freedom::along) {
+      // The wall's impulse, (A v' - rhs) . n: a contact that pulls lets go.
+      const Vec3 taken = mass_[i] * s.inertia * v_[i] - s.stiffness * product_[i] - rhs_[i];
+      if (taken.dot(normal_[i]) < 0.0) {
+        freedom_[i] = Freedom::free;
+        changed = true;
+      }
+      continue;
+    }
+    if (freedom_[i] != Freedom::free) continue;
+    const Vec3 end = s.end(x_[i], previous_[i], v_[i]);
+    const auto touch = walls(end, radius);
+    if (!touch || !(touch->distance < 0.99 * radius)) continue;
+    // It lands on the wall at the step's end: its end velocity along the normal is what
+    // moves it the rest of the way out, kept through the next solves.
+    freedom_[i] = Freedom::along;
+    normal_[i] = touch->normal;
+    v_[i] += ((radius - touch->distance) / (s.theta * s.dt)) * touch->normal;
+    changed = true;
+  }
+  return changed;
+}
+
+ElasticSolids::Stats ElasticSolids::solve(const Body &b, double dt, const Vec3 &gravity,
+                                          std::span<const Vec3> impulse, const Walls &walls) {
+  const std::size_t first = b.first, n = b.count;
+  const Scheme scheme = this->scheme(b, dt);
+  start_contacts(b, walls);
+  for (std::size_t i = first; i < first + n; ++i) previous_[i] = v_[i];
+  rotations(b);
+  forces(b, x_, true, force_);
+  forces(b, v_, false, product_);  // -K v
+  for (std::size_t i = first; i < first + n; ++i) {
+    rhs_[i] = mass_[i] * v_[i] + dt * (force_[i] + mass_[i] * gravity) +
+              scheme.theta * (1.0 - scheme.theta) * dt * dt * product_[i];
+    if (!impulse.empty()) rhs_[i] += impulse[i];
+  }
+  Stats stats;
+  const auto run = [&] {
+    const Stats s = conjugate_gradients(b, scheme);
+    stats.iterations += s.iterations;
+    stats.residual = std::max(stats.residual, s.residual);
+  };
+  // The contact set settles in a few rounds; a cap keeps a particle that alternates between
+  // landing and letting go from costing more.
+  constexpr int kContactRounds = 8;
+  run();
+  for (int round = 0; round < kContactRounds && update_contacts(b, scheme, walls); ++round) run();
+  for (std::size_t i = first; i < first + n; ++i) x_[i] = scheme.end(x_[i], previous_[i], v_[i]);
+  return stats;
+}
+
+void ElasticSolids::step(double dt, const Vec3 &gravity, std::span<const Vec3> impulse,
+                         const Walls &walls) {
   stats_ = {};
   for (const Body &b : bodies_) {
-    const Stats s = solve(b, dt, gravity, impulse);
+    const Stats s = solve(b, dt, gravity, impulse, walls);
     stats_.iterations = std::max(stats_.iterations, s.iterations);
     stats_.residual = std::max(stats_.residual, s.residual);
   }

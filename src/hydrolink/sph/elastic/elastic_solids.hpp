@@ -21,21 +21,27 @@
 //         + alpha E_Y V_k sum_j w_kj (2 x_kj - (F_k + F_j) X_kj),
 //   P_i = 2 mu (F_i - R_i) + lambda (tr(R_i^T F_i) - 3) R_i - alpha E_Y sum_j w_ij e_ij X_ij^T,
 //
-// which sums to zero over a solid (Newton's third law). A step is the trapezoidal rule
-// (Newmark's average acceleration), linearised once about the step's start with the tangent
-// stiffness K = -df/dx, rotations' turning included (McAdams et al. 2011, "Efficient
-// elasticity for character skinning with contact and collisions", the polar decomposition's
-// differential):
+// which sums to zero over a solid (Newton's third law). A step is the theta method, linearised
+// once about the step's start with the tangent stiffness K = -df/dx, rotations' turning
+// included (McAdams et al. 2011, "Efficient elasticity for character skinning with contact and
+// collisions", the polar decomposition's differential):
 //
-//   (M (1 + c dt) + (dt^2 / 4 + beta dt) K) v' = M v + dt (f(x) + M g) - dt^2 / 4 K v,
-//   x' = x + dt (v + v') / 2,
+//   (M (1 + c dt) + (theta^2 dt^2 + beta dt) K) v' = M v + dt (f(x) + M g)
+//                                                    - theta (1 - theta) dt^2 K v,
+//   x' = x + dt ((1 - theta) v + theta v'),
 //
-// c the mass-proportional damping, beta the stiffness-proportional one (Rayleigh's). It keeps a
-// vibration's energy: implicit Euler damps each mode by 1 / sqrt(1 + (omega dt)^2) per step, and a
-// solve that holds R fixed over the step (Kugelstadt's) damps every bending: a clamped beam
-// swinging at 5.7 Hz crept to its sagged shape without a single swing at 1 ms steps. Held particles
-// (clamps) keep their place. What else acts on a particle over the step (the fluid) enters as an
-// impulse on the right-hand side.
+// c the mass-proportional damping, beta the stiffness-proportional one (Rayleigh's). At theta =
+// 1/2 (the trapezoidal rule, <step_dissipation> 0) it keeps a vibration's energy: implicit Euler
+// damps each mode by 1 / sqrt(1 + (omega dt)^2) per step, and a solve that holds R fixed over the
+// step (Kugelstadt's) damps every bending: a clamped beam swinging at 5.7 Hz crept to its sagged
+// shape without a single swing at 1 ms steps. But the trapezoidal rule reverses a vibration far
+// faster than the step each step instead of damping it, whatever beta is, and a stiff ball (1e8
+// to 1e9 Pa) landing on a floor gained energy from them until it flew off; theta a little above
+// 1/2 damps them by (2 theta - 1) / theta a step. Held particles (clamps) keep their place. What
+// else acts on a particle over the step (the fluid) enters as an impulse on the right-hand side.
+// Contacts with walls constrain the solve (Baraff & Witkin 1998's filtered conjugate gradients): a
+// particle at a wall keeps only its velocity along it, and the contact set is settled over a few
+// solves: contacts that pull let go, particles that would end the step inside a wall land on it.
 #pragma once
 
 #include "hydrolink/sph/elastic/reference.hpp"
@@ -46,6 +52,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -64,11 +72,15 @@ class ElasticSolids {
     double zero_energy_stiffness = 0.0;
     double tolerance = 1e-6;    // relative residual of the solve
     double grid_damping = 0.0;  // damping ratio of the fastest lattice vibration (kGridDamping)
+    double step_dissipation = 0.0;  // kStepDissipation; 0: the trapezoidal rule
 
     double mu() const { return young_modulus / (2.0 * (1.0 + poisson_ratio)); }
     double lambda() const {
       return young_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
     }
+    // The theta method's weight of the step's end: 1/2 is the trapezoidal rule, more damps the
+    // vibrations faster than the step by step_dissipation a step.
+    double theta() const { return 1.0 / (2.0 - step_dissipation); }
     // Stiffness-proportional damping beta (s): damping force -beta K v, which damps a mode of
     // angular frequency w at ratio beta w / 2; the fastest lattice mode, 2 c / spacing, at
     // grid_damping.
@@ -90,8 +102,18 @@ class ElasticSolids {
   ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest, std::vector<Vec3> velocity,
                 std::vector<std::uint8_t> held, double spacing, const AnyKernel &kernel);
 
+  // The static walls the particles touch: the nearest to x within `reach` (m), if any.
+  struct WallTouch {
+    double distance;  // from the wall's surface, m (negative inside)
+    Vec3 normal;      // out of the wall
+  };
+  using Walls = std::function<std::optional<WallTouch>(const Vec3 &x, double reach)>;
+
   // `impulse`: what else acts on each particle over the step (N s; the fluid), or empty.
-  void step(double dt, const Vec3 &gravity, std::span<const Vec3> impulse = {});
+  // `walls`: what the free particles may not come closer to than a particle radius (their
+  // surface), or empty.
+  void step(double dt, const Vec3 &gravity, std::span<const Vec3> impulse = {},
+            const Walls &walls = {});
 
   bool empty() const { return x_.empty(); }
   std::size_t size() const { return x_.size(); }
@@ -122,7 +144,29 @@ class ElasticSolids {
   // dropped), for the particles of `b`; needs rotation_ and fills deformation_, stress_.
   void forces(const Body &b, std::span<const Vec3> y, bool affine, std::span<Vec3> f);
   void rotations(const Body &b);
-  Stats solve(const Body &b, double dt, const Vec3 &gravity, std::span<const Vec3> impulse);
+  // The theta method's terms for a step of body b: A = M inertia + stiffness K.
+  struct Scheme {
+    double dt, theta, inertia, stiffness;
+    // Where a particle at x ends a step it starts at velocity v0 and ends at v1.
+    Vec3 end(const Vec3 &x, const Vec3 &v0, const Vec3 &v1) const {
+      return x + dt * ((1.0 - theta) * v0 + theta * v1);
+    }
+  };
+  Scheme scheme(const Body &b, double dt) const;
+  Stats solve(const Body &b, double dt, const Vec3 &gravity, std::span<const Vec3> impulse,
+              const Walls &walls);
+  // Fills freedom_ and normal_ for the step's start: held particles, and free ones within a
+  // radius of a wall; these stop moving into it (an inelastic impact).
+  void start_contacts(const Body &b, const Walls &walls);
+  // Changes the contact set after a solve: contacts that pull on their wall let go, free
+  // particles that would end the step closer than a radius to a wall land on it. Whether any
+  // changed.
+  bool update_contacts(const Body &b, const Scheme &s, const Walls &walls);
+  Stats conjugate_gradients(const Body &b, const Scheme &s);
+  // What a particle's velocity may do in the solve: anything, only move along a wall (normal_),
+  // nothing (held).
+  enum class Freedom : std::uint8_t { free, along, none };
+  Vec3 filter(std::size_t i, const Vec3 &y) const;
   double volume() const { return spacing_ * spacing_ * spacing_; }
 
   std::vector<Body> bodies_;
@@ -138,6 +182,8 @@ class ElasticSolids {
   std::vector<double> compression_;  // tr S - 3
   std::vector<Vec3> force_, previous_, rhs_, residual_, direction_, product_, preconditioned_;
   std::vector<double> diagonal_;
+  std::vector<Freedom> freedom_;
+  std::vector<Vec3> normal_;  // of the contacts in the solve
 };
 
 }  // namespace hydrolink::sph

@@ -24,6 +24,15 @@ inline constexpr Parameter kGridDamping{
     "that frequency, so a solid's bending and swinging, resolved by many particles, barely "
     "feel it, while the particle-scale vibrations that the fluid's impacts excite die out in a "
     "few steps."};
+inline constexpr Parameter kStepDissipation{
+    "step_dissipation",
+    "",
+    0.2,
+    {0, 1, false, true},
+    "Fraction of its amplitude that a vibration too fast for the time step loses in each step "
+    "(the theta method's, theta = 1 / (2 - this)). Stiff solids landing on a wall excite such "
+    "vibrations, and undamped they grew. A bending resolved by 100 steps a period loses about 2 "
+    "% of its swing a period to it; 0 keeps the energy-conserving trapezoidal rule."};
 inline constexpr Parameter kZeroEnergyStiffness{
     "zero_energy_stiffness", "", 0.1, kNonNegative,
     "Weight, relative to E, of the energy that holds each neighbour where the particle's "
@@ -37,7 +46,7 @@ inline constexpr Parameter kSolidTolerance{
     "Relative residual at which the implicit elastic solve (conjugate gradients) stops."};
 
 inline constexpr Parameter kSolidParameters[] = {
-    kSolidDensity, kYoungModulus,        kPoissonRatio,  kSolidDamping,
-    kGridDamping,  kZeroEnergyStiffness, kSolidTolerance};
+    kSolidDensity, kYoungModulus,    kPoissonRatio,        kSolidDamping,
+    kGridDamping,  kStepDissipation, kZeroEnergyStiffness, kSolidTolerance};
 
 }  // namespace hydrolink::sph

@@ -1,0 +1,50 @@
+// Elastic solids against the static walls. A solid's surface lies a particle radius beyond its
+// outer particles (they fill its shapes on the lattice as fluid particles do), so the solids'
+// step keeps each free particle a radius from the walls (sph::ElasticSolids::Walls): this
+// tells it the nearest wall and its outward normal. Static walls take the contacts' impulses
+// without moving. Friction is not built: Coulomb's, applied per particle after the solve
+// (Bridson et al. 2002) or by holding contacts stuck in the solve, held a cube on a 30 degree
+// slope less at mu = 0.8 than at 0.4, because each change of contact sets off particle-scale
+// vibrations.
+#pragma once
+
+#include "hydrolink/boundary/sampling.hpp"
+#include "hydrolink/scene/world_config.hpp"
+#include "hydrolink/sph/elastic/elastic_solids.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace hydrolink::boundary {
+
+class WallContact {
+ public:
+  WallContact() = default;  // no wall
+  // `walls`: poses in world coordinates; they must outlive this (ShapeDistance keeps a pointer
+  // to each shape).
+  WallContact(const std::vector<scene::Collision> &walls, double particle_radius);
+
+  // The wall nearest to x, if one is within `reach` of it.
+  std::optional<sph::ElasticSolids::WallTouch> nearest(const Vec3 &x, double reach) const;
+  // The longest step, at most max_dt, over which no free particle of `solids` approaching a
+  // wall comes nearer to it by more than kApproach radii. The solids' step finds contacts at its
+  // start (and lands the particles that would end it in a wall): a particle that reaches a
+  // wall early in a long step stops there all at once, and in a stiff solid that sudden stop
+  // set off vibrations that grew (a 1e8 Pa ball dropped 9 cm bounced higher each time at 2.4 ms
+  // steps, and landed at 1 ms).
+  double approach_time_step(const sph::ElasticSolids &solids, double max_dt) const;
+  static constexpr double kApproach = 0.25;
+  // nearest() for the solids' step; empty without walls.
+  sph::ElasticSolids::Walls walls() const;
+
+ private:
+  struct Wall {
+    ShapeDistance distance;
+    scene::Pose to_local;
+  };
+
+  std::vector<Wall> walls_;
+  double radius_ = 0.0;
+};
+
+}  // namespace hydrolink::boundary

@@ -1,0 +1,190 @@
+// Elastic solids against static walls (boundary/solid_contact.hpp): a cube dropped on a floor
+// comes to rest on it, and one on a slope (gravity tilted by 30 degrees) slides down it at
+// g sin 30, the contact frictionless, without lifting off or sinking in.
+#include "body_worlds.hpp"
+#include "hydrolink/driver/divergence_watch.hpp"
+#include "hydrolink/sph/time_step.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace hydrolink {
+namespace {
+
+constexpr double kG = 9.81, kSide = 0.04, kRadius = 0.0025;
+
+// A floor (the top of a box at z = 0) and a rubber cube of side 4 cm whose bottom starts
+// `height` above it, under gravity tilted by `slope` (rad) towards +x.
+std::string cube_on_floor(double height, double slope) {
+  return fmt::format(
+      R"(<?xml version="1.0"?>
+<sdf version="1.9"><world name="cube_on_floor">
+  <gravity>{0} 0 {1}</gravity>
+  <model name="ground"><static>true</static><link name="link">
+    <collision name="floor"><pose>0 0 -0.05 0 0 0</pose>
+      <geometry><box><size>1 1 0.1</size></box></geometry></collision></link></model>
+  <plugin filename="hydrolink" name="hydrolink::Fluid">
+    <particle_radius>{2}</particle_radius>
+    <solid name="cube"><young_modulus>1e6</young_modulus>
+      <shape><pose>0 0 {3} 0 0 0</pose>
+        <geometry><box><size>{4} {4} {4}</size></box></geometry></shape></solid>
+  </plugin></world></sdf>
+)",
+      kG * std::sin(slope), -kG * std::cos(slope), kRadius, height + kSide / 2, kSide);
+}
+
+struct Motion {
+  Eigen::Vector3d centre, velocity;  // of the centre of mass
+  double lowest;                     // the lowest particle's height, m
+};
+
+Motion motion(const sph::ElasticSolids &s) {
+  Motion m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 1e9};
+  double mass = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    m.centre += s.mass(i) * s.x()[i];
+    m.velocity += s.mass(i) * s.v()[i];
+    mass += s.mass(i);
+    m.lowest = std::min(m.lowest, s.x()[i].z());
+  }
+  m.centre /= mass, m.velocity /= mass;
+  return m;
+}
+
+std::unique_ptr<driver::World> build(const std::string &text, const std::string &name) {
+  return driver::build_world(testing::load_text_world(text, name));
+}
+
+// Dropped from 1 cm, the cube lands and stays: after 0.5 s its lowest particles sit a radius
+// above the floor (its surface on the floor) within a tenth of a radius, its centre half a side
+// up within a radius, and it moves at less than a tenth of its landing speed (0.44 m/s).
+TEST(SolidContact, DroppedCubeRestsOnTheFloor) {
+  auto world = build(cube_on_floor(0.01, 0.0), "dropped_cube");
+  double lowest = 1e9;
+  testing::run_in_memory(*world, 0.5, [&](const driver::World &w, const sph::StepStats &) {
+    lowest = std::min(lowest, motion(w.solids).lowest);
+  });
+  const Motion m = motion(world->solids);
+  std::printf(
+      "  after 0.5 s: lowest particle %.3f mm up (%.3f mm at most deep in the fall), "
+      "centre %.3f mm up, speed %.2g m/s\n",
+      1e3 * m.lowest, 1e3 * lowest, 1e3 * m.centre.z(), m.velocity.norm());
+  EXPECT_NEAR(m.lowest, kRadius, 0.1 * kRadius);
+  EXPECT_GT(lowest, 0.5 * kRadius);
+  EXPECT_NEAR(m.centre.z(), kSide / 2, kRadius);
+  EXPECT_LT(m.velocity.norm(), 0.044);
+}
+
+// Resting on a frictionless slope of 30 degrees: its acceleration along the slope between
+// 0.1 s and 0.3 s is g sin 30 within 2 %, and it stays on it, its lowest particles a radius
+// above it within a tenth of a radius.
+TEST(SolidContact, CubeOnASlopeSlides) {
+  const double slope = std::numbers::pi / 6;
+  auto world = build(cube_on_floor(0.0, slope), "cube_on_slope");
+  double t1 = -1.0, v1 = 0.0;
+  testing::run_in_memory(*world, 0.3, [&](const driver::World &w, const sph::StepStats &) {
+    if (t1 < 0.0 && w.fluid.time() >= 0.1) {
+      t1 = w.fluid.time();
+      v1 = motion(w.solids).velocity.x();
+    }
+  });
+  const Motion m = motion(world->solids);
+  const double a = (m.velocity.x() - v1) / (world->fluid.time() - t1);
+  std::printf(
+      "  acceleration along the slope %.4f m/s^2, g sin 30 %.4f m/s^2; lowest particle "
+      "%.3f mm up\n",
+      a, kG * std::sin(slope), 1e3 * m.lowest);
+  EXPECT_NEAR(a, kG * std::sin(slope), 0.02 * kG * std::sin(slope));
+  EXPECT_NEAR(m.lowest, kRadius, 0.1 * kRadius);
+}
+
+// A stone-heavy ball (2500 kg/m^3, radius 3 cm on 4 mm particles) of Young's modulus E dropped
+// from 9 cm onto the floor.
+std::string ball_on_floor(double young_modulus) {
+  return fmt::format(
+      R"(<?xml version="1.0"?>
+<sdf version="1.9"><world name="ball_on_floor">
+  <model name="ground"><static>true</static><link name="link">
+    <collision name="floor"><pose>0 0 -0.05 0 0 0</pose>
+      <geometry><box><size>1 1 0.1</size></box></geometry></collision></link></model>
+  <plugin filename="hydrolink" name="hydrolink::Fluid">
+    <particle_radius>0.004</particle_radius>
+    <solid name="ball"><density>2500</density><young_modulus>{}</young_modulus>
+      <shape><pose>0 0 0.12 0 0 0</pose>
+        <geometry><sphere><radius>0.03</radius></sphere></geometry></shape></solid>
+  </plugin></world></sdf>
+)",
+      young_modulus);
+}
+
+// Soft to stiff, each lands and comes to rest, at the default time step: its energy (kinetic,
+// elastic and in gravity) never exceeds its start by more than 0.1 %, and after 1 s it is on
+// the floor, its lowest particles a radius up within a tenth of a radius; the stiff ones rest,
+// their centre of mass moving at less than 1 % of the landing speed (1.33 m/s), while the soft
+// one still bounces a little, as undamped rubber does. With the trapezoidal rule alone
+// (step_dissipation 0), the 1e8 Pa ball gained 60 times its energy and flew 4 m up.
+TEST(SolidContact, DroppedBallsComeToRest) {
+  for (const double young : {1e6, 1e8, 1e9}) {
+    auto world = build(ball_on_floor(young), "ball_on_floor");
+    const auto energy = [](const sph::ElasticSolids &s) {
+      double e = s.kinetic_energy() + s.elastic_energy();
+      for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * kG * s.x()[i].z();
+      return e;
+    };
+    const double start = energy(world->solids);
+    double most = start;
+    testing::run_in_memory(*world, 1.0, [&](const driver::World &w, const sph::StepStats &) {
+      most = std::max(most, energy(w.solids));
+    });
+    const Motion m = motion(world->solids);
+    double fastest = 0.0;
+    for (const Vec3 &v : world->solids.v()) fastest = std::max(fastest, v.norm());
+    std::printf(
+        "  E %.0e Pa: most energy %+.3f %% of the start's %.4f J; after 1 s lowest "
+        "particle %.3f mm up, centre of mass at %.2g m/s, fastest particle %.2g m/s\n",
+        young, 100.0 * (most / start - 1.0), start, 1e3 * m.lowest, m.velocity.norm(), fastest);
+    EXPECT_LT(most, 1.001 * start);
+    EXPECT_NEAR(m.lowest, 0.004, 0.0004);
+    if (young >= 1e8) EXPECT_LT(m.velocity.norm(), 0.0133);
+  }
+}
+
+// A cube placed 1 cm into the floor loses the particles that start in it (those within half a
+// radius of it, as for fluid), with a warning that counts them; its lowest particles are then
+// a radius up.
+TEST(SolidContact, ParticlesStartingInAWallAreRemoved) {
+  auto world = build(cube_on_floor(-0.01, 0.0), "cube_in_floor");
+  ASSERT_EQ(world->config.warnings.size(), 1u);
+  std::printf("  %s\n", world->config.warnings[0].c_str());
+  EXPECT_NE(world->config.warnings[0].find("128 of the 512 particles of solid 'cube'"),
+            std::string::npos);
+  EXPECT_EQ(world->solids.size(), 384u);
+  EXPECT_GT(motion(world->solids).lowest, 0.5 * kRadius);
+}
+
+// The walls keep a free solid particle a radius out; one found more than a radius inside a wall
+// has gone through it, and the divergence watch stops the run (exit 3), naming the solid.
+TEST(SolidContact, AParticleThroughTheFloorStopsTheRun) {
+  auto world = build(cube_on_floor(0.01, 0.0), "cube_through_floor");
+  driver::DivergenceWatch watch(*world);
+  const sph::StepStats &stats = world->step(1e-3);
+  EXPECT_NO_THROW(watch.check(*world, stats));
+  std::vector<Vec3> x(world->solids.x().begin(), world->solids.x().end());
+  std::vector<Vec3> v(world->solids.v().begin(), world->solids.v().end());
+  x[0].z() = -2.5 * kRadius;
+  world->solids.restore(x, v);
+  try {
+    watch.check(*world, stats);
+    ADD_FAILURE() << "no divergence reported";
+  } catch (const sph::DivergenceError &e) {
+    std::printf("  %s\n", e.what());
+    EXPECT_EQ(e.check, "wall");
+    EXPECT_NE(std::string(e.what()).find("particle 0 of solid 'cube'"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace hydrolink
