@@ -239,5 +239,45 @@ TEST(Elastic, MomentumOfAFreeSolidGrowsByItsWeight) {
   EXPECT_LT(error.norm(), 1e-5 * mass * kG * 0.2);
 }
 
+// A box tilted against the lattice (5 x 3 x 2 cm, turned by 0.3 rad about x and 0.2 rad about
+// y, centred at (-0.06, 0.01, 0.12) m on a 6 mm lattice through the origin) has jagged corners,
+// particles with few neighbours; it falls freely, at the default damping: after 0.3 s every
+// particle moves at g t within 1 %, its elastic energy below 1e-9 J. (With a weaker
+// regularisation of the least-squares fits, 1e-9, those corners held 0.8 J after 0.3 s, and the
+// same box in a world blew up within 0.04 s.)
+TEST(Elastic, TiltedBoxFallsFreely) {
+  const double d = 0.006;
+  const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(0.2, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitX()))
+          .toRotationMatrix();
+  const Vec3 half(0.025, 0.015, 0.01), centre(-0.06, 0.01, 0.12);
+  std::vector<Vec3> rest;
+  for (int i = -20; i <= 0; ++i)
+    for (int j = -10; j <= 10; ++j)
+      for (int k = 10; k <= 30; ++k) {
+        const Vec3 x = d * Vec3(i + 0.5, j + 0.5, k + 0.5);
+        if (((turn.transpose() * (x - centre)).cwiseAbs() - half).maxCoeff() < 0.0)
+          rest.push_back(x);
+      }
+  ElasticSolids::Body body{"box", 0, rest.size(), 1000.0, 2e7, 0.3, 0.0, 0.1, 1e-6};
+  body.grid_damping = kGridDamping.fallback;
+  body.step_dissipation = kStepDissipation.fallback;
+  const std::vector<Vec3> velocity(rest.size(), Vec3::Zero());
+  ElasticSolids s({body}, rest, velocity, std::vector<std::uint8_t>(rest.size(), 0), d,
+                  CubicKernel(static_cast<float>(2.0 * d)));
+  const double dt = 2.5e-3;
+  for (int k = 0; k < 120; ++k) s.step(dt, Vec3(0, 0, -kG));
+  double slowest = 1e9, fastest = 0.0;
+  for (const Vec3 &v : s.v())
+    slowest = std::min(slowest, v.norm()), fastest = std::max(fastest, v.norm());
+  std::printf(
+      "%zu particles after 0.3 s: speeds %.5f to %.5f m/s against g t = %.5f m/s, "
+      "elastic energy %.3g J\n",
+      s.size(), slowest, fastest, kG * 0.3, s.elastic_energy());
+  EXPECT_NEAR(slowest, kG * 0.3, 0.01 * kG * 0.3);
+  EXPECT_NEAR(fastest, kG * 0.3, 0.01 * kG * 0.3);
+  EXPECT_LT(s.elastic_energy(), 1e-9);
+}
+
 }  // namespace
 }  // namespace hydrolink::sph

@@ -72,9 +72,11 @@ std::vector<Vec3> gradients(std::span<const Vec3> rest, std::size_t i,
   }
   // Where the neighbours do not determine a quadratic term (an edge particle sees one layer
   // beyond it), this small weight on the quadratic coefficients sets that term to zero and keeps
-  // the linear part exact; elsewhere it changes nothing that matters.
+  // the linear part exact; elsewhere it changes nothing that matters (the cantilever's figures
+  // agree to 4 digits with 1e-9). At 1e-9, the nearly determined fits at the jagged corners of a
+  // tilted box on the lattice gave gradients large enough to blow it up in free fall.
   moment.bottomRightCorner<6, 6>() +=
-      1e-9 * moment.trace() * Eigen::Matrix<double, 6, 6>::Identity();
+      1e-6 * moment.trace() * Eigen::Matrix<double, 6, 6>::Identity();
   const Eigen::JacobiSVD<Eigen::Matrix<double, 9, 9>> svd(
       moment, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto sigma = svd.singularValues();
