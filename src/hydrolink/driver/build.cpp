@@ -75,11 +75,11 @@ sph::FluidParticles fill_fluids(const scene::WorldConfig &config, const sph::Any
   return p;
 }
 
-// Whether a point lies inside one of `walls` or within half a radius of it, as remove_overlaps
-// tells for the fluid.
-auto in_walls(const std::vector<scene::Collision> &walls, double radius) {
+// Whether a point lies inside one of `shapes` or within half a radius of it: a particle there
+// overlaps the shape's boundary particles.
+auto overlapping(const std::vector<scene::Collision> &shapes, double radius) {
   std::vector<std::pair<boundary::ShapeDistance, scene::Pose>> distance;
-  for (const scene::Collision &c : walls) distance.emplace_back(c.shape, c.pose.inverse());
+  for (const scene::Collision &c : shapes) distance.emplace_back(c.shape, c.pose.inverse());
   return [distance = std::move(distance), radius](const Vec3 &x) {
     return std::any_of(distance.begin(), distance.end(), [&](const auto &d) {
       return d.first(d.second * x, 0.5 * radius) < 0.5 * radius;
@@ -95,7 +95,7 @@ sph::ElasticSolids make_solids(const scene::WorldConfig &config, const sph::AnyK
   std::vector<sph::ElasticSolids::Body> bodies;
   std::vector<Vec3> rest, velocity;
   std::vector<std::uint8_t> held;
-  const auto in_a_wall = in_walls(config.static_collisions, radius);
+  const auto in_a_wall = overlapping(config.static_collisions, radius);
   for (const scene::SolidConfig &solid : config.solids) {
     std::vector<Vec3> points, speeds;
     for (const scene::FluidShape &s : solid.shapes)
@@ -150,18 +150,13 @@ sph::ElasticSolids make_solids(const scene::WorldConfig &config, const sph::AnyK
 std::size_t remove_overlaps(sph::FluidParticles &p, const std::vector<scene::Collision> &shapes,
                             double radius) {
   std::vector<bool> remove(p.size(), false);
-  std::vector<boundary::ShapeDistance> distance;
-  for (const scene::Collision &c : shapes) distance.emplace_back(c.shape);
+  const auto in_a_shape = overlapping(shapes, radius);
   std::size_t count = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 x = p.x[i].cast<double>();
-    for (std::size_t k = 0; k < shapes.size(); ++k)
-      if (distance[k](shapes[k].pose.inverse() * x, 0.5 * radius) < 0.5 * radius) {
-        remove[i] = true;
-        ++count;
-        break;
-      }
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (in_a_shape(p.x[i].cast<double>())) {
+      remove[i] = true;
+      ++count;
+    }
   if (count > 0) {
     p.remove_if(remove);
     // The lattice's ids stay 0 .. n - 1.
