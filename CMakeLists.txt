@@ -74,6 +74,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/rigid/gz/gz_world.cpp
   src/hydrolink/coupling/emitters_and_sinks.cpp
   src/hydrolink/coupling/exchange.cpp
+  src/hydrolink/coupling/solid_carriage.cpp
   src/hydrolink/control/joint_inertia.cpp
   src/hydrolink/control/joint_plugin.cpp
   src/hydrolink/control/joint_trajectory.cpp

@@ -115,6 +115,11 @@ void print_solids(std::ostream &out, const driver::World &world) {
                b.name, b.count, held, b.density, b.young_modulus, b.poisson_ratio, b.damping,
                b.grid_damping, b.zero_energy_stiffness, b.tolerance);
   }
+  if (!world.carriage.empty())
+    fmt::print(out,
+               "  {} held particles carried by links; the links take their reaction stably at "
+               "time steps up to {:.3g} s\n",
+               world.carriage.size(), world.carriage.max_time_step());
 }
 
 }  // namespace

@@ -5,7 +5,18 @@
 
 namespace hydrolink::coupling {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
 void advance_rigid(const RigidSide &side, double dt, Exchange &state) {
+  const auto start = Clock::now();
   rigid::RigidWorld &rigid = *side.rigid;
   const int steps = std::max(1, static_cast<int>(std::ceil(dt / rigid.max_step() - 1e-9)));
   const double h = dt / steps;
@@ -20,6 +31,7 @@ void advance_rigid(const RigidSide &side, double dt, Exchange &state) {
     }
     rigid.step(h, state.wrenches, state.efforts);
   }
+  state.rigid_seconds += seconds(start, Clock::now());
 }
 
 rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_of_mass,
@@ -28,13 +40,9 @@ rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_
   return {impulse.linear / dt, (impulse.angular - center_of_mass.cross(impulse.linear)) / dt};
 }
 
-const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
-                           boundary::BoundarySet &boundary, const RigidSide &side,
-                           Exchange &state, double max_dt) {
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
+const sph::StepStats &step_fluid(sph::Simulation &fluid, EmittersAndSinks &flow,
+                                 boundary::BoundarySet &boundary, const RigidSide &side,
+                                 Exchange &state, double max_dt) {
   const auto start = Clock::now();
   if (side.rigid) side.rigid->read_links(state.links);
   const auto flow_start = Clock::now();
@@ -55,7 +63,6 @@ const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
     }
     state.wrenches[k] = wrench_of(j, state.links[k].center_of_mass, stats.dt);
   }
-  if (side.rigid) advance_rigid(side, stats.dt, state);
   state.boundary_seconds += seconds(start, flow_start) + seconds(flow_end, fluid_start);
   state.flow_seconds += seconds(flow_start, flow_end);
   state.rigid_seconds += seconds(fluid_end, Clock::now());

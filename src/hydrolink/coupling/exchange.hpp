@@ -1,7 +1,9 @@
 // One exchange between the fluid and the rigid world, as the coupling contract of
-// ../shared/ARCHITECTURE.md lays it out:
-//   read link states -> emitters and sinks -> place boundaries -> fluid step -> link wrenches ->
-//   rigid sub-steps, each: read joints -> control -> rigid step
+// ../shared/ARCHITECTURE.md lays it out, in two halves (as MuJoCo's mj_step1 and mj_step2) so
+// that the solids can step between them and add their share to the wrenches:
+//   step_fluid:    read link states -> emitters and sinks -> place boundaries -> fluid step ->
+//                  link wrenches
+//   advance_rigid: rigid sub-steps, each: read joints -> control -> rigid step
 #pragma once
 
 #include "hydrolink/boundary/boundary_set.hpp"
@@ -17,7 +19,7 @@ namespace hydrolink::coupling {
 // The exchange: what crossed between the two sides in the last coupled step.
 struct Exchange {
   std::vector<rigid::LinkState> links;  // at the start of the exchange
-  std::vector<rigid::Wrench> wrenches;  // the fluid's, applied over the exchange
+  std::vector<rigid::Wrench> wrenches;  // the fluid's and the carried solids', over the exchange
   // Joint states and commands of the last rigid sub-step, one per scene joint.
   std::vector<rigid::JointState> joints;
   std::vector<control::JointCommand> commands;
@@ -35,11 +37,12 @@ struct RigidSide {
   control::Controllers *controllers = nullptr;
 };
 
-// One coupled step: the fluid step and the rigid sub-steps over the same dt, recording in
-// `state` what crossed. Throws sph::DivergenceError.
-const sph::StepStats &step(sph::Simulation &fluid, EmittersAndSinks &flow,
-                           boundary::BoundarySet &boundary, const RigidSide &side,
-                           Exchange &state, double max_dt);
+// The fluid half of an exchange, no longer than max_dt: the link states at its start into
+// state.links, and the wrenches the fluid (and the emitters' thrust) put on them into
+// state.wrenches. Throws sph::DivergenceError.
+const sph::StepStats &step_fluid(sph::Simulation &fluid, EmittersAndSinks &flow,
+                                 boundary::BoundarySet &boundary, const RigidSide &side,
+                                 Exchange &state, double max_dt);
 
 // The rigid half of an exchange: dt in equal steps no longer than the rigid world's own, each
 // re-applying state.wrenches and the controllers' fresh efforts.

@@ -87,14 +87,45 @@ auto overlapping(const std::vector<scene::Collision> &shapes, double radius) {
   };
 }
 
-// Each solid's shapes on the fluid's lattice, its particles inside an <attach> region held.
-// Free particles that start in a static wall are removed, with a warning: the walls would throw
-// them out at the first step.
-sph::ElasticSolids make_solids(const scene::WorldConfig &config, const sph::AnyKernel &kernel,
-                               double radius, std::vector<std::string> &warnings) {
+// Who holds each of a solid's lattice points: kFree, kWorld (a clamp) or the index of the link
+// that carries it; the first <attach> whose region holds a point takes it. Throws InputError for
+// a region that holds no point.
+constexpr int kFree = -2, kWorld = -1;
+
+std::vector<int> holders(const scene::SolidConfig &solid, const std::vector<scene::Link> &links,
+                         const std::vector<Vec3> &points, double radius) {
+  std::vector<int> out(points.size(), kFree);
+  for (const scene::SolidAttachment &a : solid.attachments) {
+    const bool carried = a.link_index >= 0;
+    const auto in_region =
+        inside(a.shape, carried ? links[a.link_index].pose * a.pose : a.pose, radius);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (in_region(points[i])) {
+        if (out[i] == kFree) out[i] = carried ? a.link_index : kWorld;
+        ++count;
+      }
+    if (count == 0)
+      throw InputError(fmt::format("{}: <attach>: the region holds no particle of solid '{}'",
+                                   a.location, solid.name));
+  }
+  return out;
+}
+
+struct Solids {
+  sph::ElasticSolids solids;
+  coupling::SolidCarriage carriage;
+};
+
+// Each solid's shapes on the fluid's lattice, its particles inside an <attach> region held in
+// the world or carried by a link. Free particles that start in a static wall are removed, with
+// a warning: the walls would throw them out at the first step.
+Solids make_solids(const scene::WorldConfig &config, const sph::AnyKernel &kernel, double radius,
+                   std::vector<std::string> &warnings) {
   std::vector<sph::ElasticSolids::Body> bodies;
   std::vector<Vec3> rest, velocity;
   std::vector<std::uint8_t> held;
+  std::vector<coupling::SolidCarriage::Carried> carried;
   const auto in_a_wall = overlapping(config.static_collisions, radius);
   for (const scene::SolidConfig &solid : config.solids) {
     std::vector<Vec3> points, speeds;
@@ -103,26 +134,18 @@ sph::ElasticSolids make_solids(const scene::WorldConfig &config, const sph::AnyK
         points.push_back(x);
         speeds.push_back(s.bounds.velocity);
       }
-    std::vector<std::uint8_t> holds(points.size(), 0);
-    for (const scene::SolidAttachment &a : solid.attachments) {
-      const auto in_region = inside(a.shape, a.pose, radius);
-      std::size_t count = 0;
-      for (std::size_t i = 0; i < points.size(); ++i)
-        if (in_region(points[i])) {
-          holds[i] = 1;
-          ++count;
-        }
-      if (count == 0)
-        throw InputError(fmt::format("{}: <attach>: the region holds no particle of solid '{}'",
-                                     a.location, solid.name));
-    }
+    const std::vector<int> holder = holders(solid, config.links, points, radius);
     const std::size_t first = rest.size();
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (holds[i] || !in_a_wall(points[i])) {
-        rest.push_back(points[i]);
-        velocity.push_back(speeds[i]);
-        held.push_back(holds[i]);
-      }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (holder[i] == kFree && in_a_wall(points[i])) continue;
+      if (holder[i] >= 0)
+        carried.push_back({static_cast<std::uint32_t>(rest.size()),
+                           static_cast<std::uint32_t>(holder[i]),
+                           config.links[holder[i]].pose.inverse() * points[i]});
+      rest.push_back(points[i]);
+      velocity.push_back(speeds[i]);
+      held.push_back(holder[i] != kFree);
+    }
     if (rest.size() == first)
       throw InputError(
           fmt::format("{}: <solid>: solid '{}' holds no particle (its shapes must be at "
@@ -141,8 +164,10 @@ sph::ElasticSolids make_solids(const scene::WorldConfig &config, const sph::AnyK
                       m.number(sph::kStepDissipation)});
   }
   if (rest.empty()) return {};
-  return sph::ElasticSolids(std::move(bodies), std::move(rest), std::move(velocity),
+  sph::ElasticSolids solids(std::move(bodies), std::move(rest), std::move(velocity),
                             std::move(held), 2.0 * radius, kernel);
+  coupling::SolidCarriage carriage(std::move(carried), solids, config.links);
+  return {std::move(solids), std::move(carriage)};
 }
 
 // Lattice points inside a collision (poses in world coordinates), or closer to its surface
@@ -299,13 +324,21 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   model.no_slip_scale =
       static_cast<float>(boundary::wall_friction_scale(model.kernel, 2.0 * r, spacing));
   std::vector<std::string> warnings = config.warnings;
-  sph::ElasticSolids solids = make_solids(config, model.kernel, r, warnings);
+  Solids solids = make_solids(config, model.kernel, r, warnings);
   boundary::BoundarySet boundary(
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel),
-      solid_boundary(solids, model.kernel, r));
-  control::Controllers controllers(config);
-  std::unique_ptr<rigid::RigidWorld> rigid = rigid::make_rigid_world(config);
+      solid_boundary(solids.solids, model.kernel, r));
+  // The rigid side (engine and controllers' default gains) sees the links with the solid
+  // particles they carry.
+  scene::WorldConfig loaded;
+  if (!solids.carriage.empty()) {
+    loaded = config;
+    loaded.links = solids.carriage.loaded_links();
+  }
+  const scene::WorldConfig &rigid_side = solids.carriage.empty() ? config : loaded;
+  control::Controllers controllers(rigid_side);
+  std::unique_ptr<rigid::RigidWorld> rigid = rigid::make_rigid_world(rigid_side);
   auto world = std::unique_ptr<World>(
       new World{config,
                 std::move(boundary),
@@ -317,7 +350,8 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                 removed_by_walls,
                 removed_by_links,
                 removed_by_solids,
-                std::move(solids)});
+                std::move(solids.solids),
+                std::move(solids.carriage)});
   world->config.warnings = std::move(warnings);
   // ShapeDistance keeps a pointer to its shape: the world's own copy of the collisions.
   world->solid_walls = boundary::WallContact(world->config.static_collisions, r);
@@ -334,39 +368,51 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
   return world;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+}  // namespace
+
 const sph::StepStats &World::step(double max_dt) {
   const sph::FluidModel &model = fluid.model();
   // The solids' CFL condition, as the fluid's: no particle moves more than cfl 2 r in a step.
   const double speed = solids.max_speed();
   if (speed > 0.0) max_dt = std::min(max_dt, model.cfl * model.diameter() / speed);
-  max_dt = solid_walls.approach_time_step(solids, max_dt);
-  using Clock = std::chrono::steady_clock;
-  const auto seconds_since = [](Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
-  };
+  max_dt = std::min(solid_walls.approach_time_step(solids, max_dt), carriage.max_time_step());
   if (!solids.empty()) {
     const auto start = Clock::now();
     boundary.place_solids(solids.x(), solids.v());
     exchange.boundary_seconds += seconds_since(start);
   }
-  const sph::StepStats &stats =
-      coupling::step(fluid, flow, boundary, {rigid.get(), &controllers}, exchange, max_dt);
-  if (solids.empty()) return stats;
+  const coupling::RigidSide side{rigid.get(), &controllers};
+  const sph::StepStats &stats = coupling::step_fluid(fluid, flow, boundary, side, exchange, max_dt);
+  if (!solids.empty()) step_solids(stats.dt);
+  if (rigid) coupling::advance_rigid(side, stats.dt, exchange);
+  return stats;
+}
+
+void World::step_solids(double dt) {
   const auto start = Clock::now();
   // The fluid's impulse on each boundary particle of the solids, in the solids' order.
   const std::span<const std::uint32_t> order = boundary.solids().order();
   const std::vector<Vec3> &on_boundary = fluid.particle_impulses();
   fluid_impulse.assign(solids.size(), Vec3::Zero());
   for (std::size_t i = 0; i < order.size(); ++i) fluid_impulse[order[i]] = on_boundary[i];
-  solids.step(stats.dt, config.gravity, fluid_impulse, solid_walls.walls());
+  carriage.place(exchange.links, solids);
+  solids.step(dt, config.gravity, fluid_impulse, solid_walls.walls());
+  carriage.add_reactions(solids, exchange.links, dt, exchange.wrenches);
   solid_seconds += seconds_since(start);
-  const double after = solids.max_speed();
-  if (!(after <= model.speed_limit()))
+  const double speed = solids.max_speed(), limit = fluid.model().speed_limit();
+  if (!(speed <= limit))
     throw sph::DivergenceError(fluid.time(), "speed",
                                fmt::format("a solid particle moves at {:.4g} m/s, faster than the "
                                            "minimum time step can follow ({:.4g} m/s)",
-                                           after, model.speed_limit()));
-  return stats;
+                                           speed, limit));
 }
 
 }  // namespace hydrolink::driver

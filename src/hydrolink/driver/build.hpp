@@ -6,6 +6,7 @@
 #include "hydrolink/boundary/solid_contact.hpp"
 #include "hydrolink/control/controllers.hpp"
 #include "hydrolink/coupling/exchange.hpp"
+#include "hydrolink/coupling/solid_carriage.hpp"
 #include "hydrolink/rigid/rigid_world.hpp"
 #include "hydrolink/scene/world_config.hpp"
 #include "hydrolink/sph/elastic/elastic_solids.hpp"
@@ -27,15 +28,20 @@ struct World {
   std::size_t removed_by_links = 0;  // ... on a moving link at its initial pose
   std::size_t removed_by_solids = 0;  // ... inside a solid
   sph::ElasticSolids solids;
+  coupling::SolidCarriage carriage;  // the solid particles links carry
   double solid_seconds = 0.0;  // wall-clock, in the solids' steps
 
-  // One exchange (fluid step and rigid sub-steps) no longer than max_dt, then the solids' step
-  // over the same dt, under the fluid's impulse on each of their particles, and their contact
-  // with the static walls.
+  // One exchange no longer than max_dt: the fluid step, the solids' step over the same dt
+  // (under the fluid's impulse on each of their particles, against the static walls, those a
+  // link carries where it has them), and the rigid sub-steps under the fluid's wrenches and the
+  // carried particles' reactions.
   const sph::StepStats &step(double max_dt);
 
   boundary::WallContact solid_walls{};  // the static walls, as the solids touch them
   std::vector<Vec3> fluid_impulse{};    // scratch of step(), per solid particle
+
+ private:
+  void step_solids(double dt);
 };
 
 // Boundary particles are this many fluid particle diameters apart.

@@ -69,23 +69,4 @@ Sink read_sink(const PluginElement &s) {
   return out;
 }
 
-void resolve_emitter_links(WorldConfig &config) {
-  for (FluidPhase &fluid : config.fluids)
-    for (Emitter &e : fluid.emitters) {
-      if (e.link.empty()) continue;
-      std::string names;
-      for (std::size_t k = 0; k < config.links.size(); ++k) {
-        const Link &l = config.links[k];
-        const std::string name = l.model + "::" + l.name;
-        if (name == e.link) e.link_index = static_cast<int>(k);
-        names += (names.empty() ? "" : ", ") + name;
-      }
-      if (e.link_index < 0)
-        throw InputError(fmt::format(
-            "{}: <link>: no moving link '{}' in the world ({})", e.link_location, e.link,
-            names.empty() ? "it has none; a static model's links do not move"
-                          : "its moving links: " + names));
-    }
-}
-
 }  // namespace hydrolink::scene

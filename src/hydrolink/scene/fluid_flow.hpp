@@ -26,8 +26,4 @@ namespace hydrolink::scene {
 Emitter read_emitter(const PluginElement &emitter, double particle_radius);
 Sink read_sink(const PluginElement &sink);
 
-// Resolves each emitter's <link> against the world's moving links, once the models are read;
-// throws InputError naming the emitter for a link that no moving model has.
-void resolve_emitter_links(WorldConfig &config);
-
 }  // namespace hydrolink::scene

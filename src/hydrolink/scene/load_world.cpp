@@ -557,6 +557,30 @@ void read_solids(const PluginElement &plugin, WorldConfig &config) {
   if (config.fluids.empty() && config.solids.empty()) plugin.fail_missing("fluid");
 }
 
+// The index into config.links of the moving link `name` ("model::link"); throws InputError at
+// `location` when no moving model has it.
+int moving_link(const WorldConfig &config, const std::string &name, const std::string &location) {
+  std::string names;
+  for (std::size_t k = 0; k < config.links.size(); ++k) {
+    const Link &l = config.links[k];
+    if (l.model + "::" + l.name == name) return static_cast<int>(k);
+    names += (names.empty() ? "" : ", ") + l.model + "::" + l.name;
+  }
+  throw InputError(fmt::format("{}: <link>: no moving link '{}' in the world ({})", location, name,
+                               names.empty() ? "it has none; a static model's links do not move"
+                                             : "its moving links: " + names));
+}
+
+// The <link> of each emitter and solid attachment, once the models are read.
+void resolve_links(WorldConfig &config) {
+  for (FluidPhase &fluid : config.fluids)
+    for (Emitter &e : fluid.emitters)
+      if (!e.link.empty()) e.link_index = moving_link(config, e.link, e.link_location);
+  for (SolidConfig &solid : config.solids)
+    for (SolidAttachment &a : solid.attachments)
+      if (!a.link.empty()) a.link_index = moving_link(config, a.link, a.link_location);
+}
+
 // Solids do not touch moving links yet: worth a warning where the world has any.
 void warn_solids_pass_through(WorldConfig &config) {
   if (config.solids.empty() || config.links.empty()) return;
@@ -755,7 +779,7 @@ WorldConfig load_world(const std::string &path, std::optional<int> max_particles
   for (uint64_t m = 0; m < world.ModelCount(); ++m) {
     scene.read_model(*world.ModelByIndex(m), Pose::Identity(), false, "");
   }
-  resolve_emitter_links(config);
+  resolve_links(config);
   warn_solids_pass_through(config);
   return config;
 }

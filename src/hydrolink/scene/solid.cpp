@@ -10,13 +10,14 @@ namespace {
 SolidAttachment read_attachment(const PluginElement &a) {
   a.expect_attributes({});
   a.expect_children({"link", "pose", "geometry"});
-  if (const auto link = a.child("link"))
-    link->fail(
-        "attaching a solid to a link is not built yet; without <link> the region holds the "
-        "solid in the world");
   const auto geometry = a.child("geometry");
   if (!geometry) a.fail_missing("geometry");
-  return {read_pose(a), read_geometry(*geometry), a.where()};
+  SolidAttachment out{read_pose(a), read_geometry(*geometry), a.where()};
+  if (const auto link = a.child("link")) {
+    out.link = link->text();
+    out.link_location = link->where();
+  }
+  return out;
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 //   <solid name="beam">
 //     <density>1000</density>  <young_modulus>5e6</young_modulus>  ...  sph::kSolidParameters
 //     <shape>..</shape>        filled on the fluid's lattice, as a fluid's shapes are; several
-//     <attach>                 optional, several: the particles inside are held in the world
-//       <pose>..</pose>        world frame
+//     <attach>                 optional, several: the particles inside are held rigidly
+//       <link>model::link</link>  optional: carried by this moving link, which feels them;
+//                                 without it they are held in the world (a clamp)
+//       <pose>..</pose>        in the link's frame, or the world's; default: identity
 //       <geometry>..</geometry>
 //     </attach>
 //   </solid>
@@ -15,8 +17,8 @@
 
 namespace hydrolink::scene {
 
-// Throws InputError naming the element for a missing or unknown child, a value out of its
-// range, or an attachment to a link (not built yet).
+// Throws InputError naming the element for a missing or unknown child or a value out of its
+// range (links are resolved once the models are read: scene/load_world.cpp).
 SolidConfig read_solid(const PluginElement &solid);
 
 }  // namespace hydrolink::scene

@@ -189,12 +189,15 @@ struct FluidPhase {
   double vorticity() const { return material.number(sph::kVorticity); }  // m^2/s
 };
 
-// An <attach> of a solid: its particles inside the region are held rigidly, in the world (a
-// clamp).
+// An <attach> of a solid: its particles inside the region are carried rigidly by a moving link,
+// or held in the world (a clamp).
 struct SolidAttachment {
-  Pose pose = Pose::Identity();  // world frame
+  Pose pose = Pose::Identity();  // in the link's frame at its initial pose, or the world's
   Shape shape;                   // any but a plane
   std::string location{};
+  std::string link{};           // scoped "model::link"; empty: the world
+  int link_index = -1;          // into WorldConfig::links; -1: the world
+  std::string link_location{};  // "FILE:LINE" of the <link>
 };
 
 // A <solid> of the plugin (sph/elastic/): an elastic body filled on the fluid's lattice.

@@ -77,8 +77,8 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
   reference_ = make_reference(rest_, body_of_, volume(), kernel);
   for (auto *a : {&deformation_, &rotation_, &sensitivity_, &stress_})
     a->assign(n, Mat3::Identity());
-  for (auto *a :
-       {&force_, &previous_, &rhs_, &residual_, &direction_, &product_, &preconditioned_, &normal_})
+  for (auto *a : {&force_, &previous_, &rhs_, &residual_, &direction_, &product_, &preconditioned_,
+                  &normal_, &held_velocity_, &held_impulse_})
     a->assign(n, Vec3::Zero());
   compression_.assign(n, 0.0);
   freedom_.assign(n, Freedom::free);
@@ -101,6 +101,21 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
 void ElasticSolids::restore(std::vector<Vec3> x, std::vector<Vec3> v) {
   x_ = std::move(x);
   v_ = std::move(v);
+}
+
+void ElasticSolids::carry(std::size_t i, const Vec3 &x, const Vec3 &v) {
+  x_[i] = x;
+  held_velocity_[i] = v;
+}
+
+double ElasticSolids::rest_stiffness(std::span<const Vec3> u) {
+  // At rest R = I and the rotations' sensitivity is I (their initial values).
+  double sum = 0.0;
+  for (const Body &b : bodies_) {
+    forces(b, u, false, product_);  // -K u
+    sum -= dot(u, product_, b.first, b.count);
+  }
+  return sum;
 }
 
 double ElasticSolids::max_speed() const {
@@ -229,6 +244,18 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
   return stats;
 }
 
+void ElasticSolids::held_reactions(const Body &b, const Scheme &s, const Vec3 &gravity) {
+  // rhs - A v' is the impulse that kept a held particle on its path; less its momentum change
+  // and weight (and the mass damping, a drag on moving through space, which the holder does not
+  // feel), it is dt f + J.
+  forces(b, v_, false, product_);  // -K v'
+  for (std::size_t i = b.first; i < b.first + b.count; ++i)
+    held_impulse_[i] =
+        held_[i]
+            ? Vec3(rhs_[i] - mass_[i] * (previous_[i] + s.dt * gravity) + s.stiffness * product_[i])
+            : Vec3::Zero();
+}
+
 void ElasticSolids::start_contacts(const Body &b, const Walls &walls) {
   const double radius = 0.5 * spacing_, skin = 1.01 * radius;
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
@@ -284,6 +311,7 @@ ElasticSolids::Stats ElasticSolids::solve(const Body &b, double dt, const Vec3 &
     rhs_[i] = mass_[i] * v_[i] + dt * (force_[i] + mass_[i] * gravity) +
               scheme.theta * (1.0 - scheme.theta) * dt * dt * product_[i];
     if (!impulse.empty()) rhs_[i] += impulse[i];
+    if (held_[i]) v_[i] = held_velocity_[i];
   }
   Stats stats;
   const auto run = [&] {
@@ -296,7 +324,11 @@ ElasticSolids::Stats ElasticSolids::solve(const Body &b, double dt, const Vec3 &
   constexpr int kContactRounds = 8;
   run();
   for (int round = 0; round < kContactRounds && update_contacts(b, scheme, walls); ++round) run();
-  for (std::size_t i = first; i < first + n; ++i) x_[i] = scheme.end(x_[i], previous_[i], v_[i]);
+  if (std::any_of(held_.begin() + first, held_.begin() + first + n, [](auto h) { return h; }))
+    held_reactions(b, scheme, gravity);
+  // Held particles move straight at v' (a link's path over a step is its next pose's business).
+  for (std::size_t i = first; i < first + n; ++i)
+    x_[i] = held_[i] ? Vec3(x_[i] + dt * v_[i]) : scheme.end(x_[i], previous_[i], v_[i]);
   return stats;
 }
 

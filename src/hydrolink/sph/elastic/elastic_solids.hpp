@@ -37,7 +37,10 @@
 // shape without a single swing at 1 ms steps. But the trapezoidal rule reverses a vibration far
 // faster than the step each step instead of damping it, whatever beta is, and a stiff ball (1e8
 // to 1e9 Pa) landing on a floor gained energy from them until it flew off; theta a little above
-// 1/2 damps them by (2 theta - 1) / theta a step. Held particles (clamps) keep their place. What
+// 1/2 damps them by (2 theta - 1) / theta a step. Held particles move as they are told (a clamp
+// keeps its place, a link carries its particles) at the velocity given, v'; what holds them
+// takes what the elastic forces and the fluid put on them over the step, their rows of rhs - A v'
+// less their own inertia and weight (the holder's to move: the link carries their mass). What
 // else acts on a particle over the step (the fluid) enters as an impulse on the right-hand side.
 // Contacts with walls constrain the solve (Baraff & Witkin 1998's filtered conjugate gradients): a
 // particle at a wall keeps only its velocity along it, and the contact set is settled over a few
@@ -124,6 +127,10 @@ class ElasticSolids {
   std::span<const std::uint8_t> held() const { return held_; }
   std::span<const std::uint32_t> body_of() const { return body_of_; }  // per particle
   double mass(std::size_t i) const { return mass_[i]; }
+  // u^T K u for a displacement u of every particle from the rest shape (the stiffness the
+  // solid puts up against u, N/m for a u of unit length). Only before the first step: K is
+  // taken at rest.
+  double rest_stiffness(std::span<const Vec3> u);
   const Stats &stats() const { return stats_; }
   double max_speed() const;
   // The energies now, J: E above, and the kinetic energy.
@@ -131,6 +138,13 @@ class ElasticSolids {
   double kinetic_energy() const;
   // Von Mises stress of each particle's corotated Cauchy stress now, Pa.
   std::vector<double> von_mises() const;
+
+  // Held particle i is at x now and moves at v over the next step (a link carries it). Clamped
+  // ones stay still unless told.
+  void carry(std::size_t i, const Vec3 &x, const Vec3 &v);
+  // The impulse each held particle passed on to what holds it over the last step (N s; zero for
+  // free ones): what the solid's elastic forces and the fluid put on it.
+  std::span<const Vec3> held_impulse() const { return held_impulse_; }
 
   // The state a step depends on besides the reference (checkpoints).
   void restore(std::vector<Vec3> x, std::vector<Vec3> v);
@@ -163,6 +177,9 @@ class ElasticSolids {
   // changed.
   bool update_contacts(const Body &b, const Scheme &s, const Walls &walls);
   Stats conjugate_gradients(const Body &b, const Scheme &s);
+  // What the elastic forces and the fluid put on b's held particles over the step, into
+  // held_impulse_.
+  void held_reactions(const Body &b, const Scheme &s, const Vec3 &gravity);
   // What a particle's velocity may do in the solve: anything, only move along a wall (normal_),
   // nothing (held).
   enum class Freedom : std::uint8_t { free, along, none };
@@ -176,6 +193,7 @@ class ElasticSolids {
   std::vector<Vec3> rest_, x_, v_;
   std::vector<double> mass_;
   std::vector<std::uint8_t> held_;
+  std::vector<Vec3> held_velocity_, held_impulse_;  // v' and the reaction of held particles
   Stats stats_;
   // Scratch of a step.
   std::vector<Mat3> deformation_, rotation_, sensitivity_, stress_;
