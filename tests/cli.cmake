@@ -87,6 +87,8 @@ _cli_test(cli.info_honey_pour 0 stdout "shape.s., 1 emitter" "emitter of 'honey'
           ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/honey_pour.sdf)
 _cli_test(cli.info_pour_cup 0 stdout "meshes/cup.obj" "arm::wrist: revolute" --
           ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/pour_cup.sdf)
+_cli_test(cli.info_amphibot_soft_fin 0 stdout "solid 'fin': 42 particles .6 held." "6 held particles carried by links"
+          -- ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/amphibot_soft_fin.sdf)
 # A run publishing live topics finishes like any other (the topics: test_transport).
 _cli_test(cli.run_publishing 0 stderr "" --
           ${_cli_bin} run ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf --until 0.1 --publish 50
@@ -189,6 +191,13 @@ add_test(NAME cli.resume_solids
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh ${_cli_bin}
                  ${PROJECT_SOURCE_DIR}/worlds/soft_cube.sdf ${_cli_worlds}/tiny_tank.sdf 0.2 0.1)
 set_tests_properties(cli.resume_solids PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT OMP_NUM_THREADS=1)
+# ... for a solid a link carries (the link's state is the rigid engine's) ...
+add_test(NAME cli.resume_carried_solid
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh ${_cli_bin}
+                 ${PROJECT_SOURCE_DIR}/worlds/amphibot_soft_fin.sdf ${_cli_worlds}/tiny_tank.sdf
+                 0.1 0.05)
+set_tests_properties(cli.resume_carried_solid PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT OMP_NUM_THREADS=1)
 # ... and for the implicit viscosity solve, whose warm start is in the checkpoint.
 add_test(NAME cli.resume_implicit_viscosity

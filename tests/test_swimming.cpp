@@ -192,6 +192,15 @@ TEST(Swimming, ForwardWaveSwimsAlongTheHeading) {
   EXPECT_LE(std::abs(s.turn_rate), 1.5);
 }
 
+// The same wave with a soft silicone fin worn by the last module (a solid the link carries):
+// the robot still swims forward along its heading, the fin's reaction on the module included.
+TEST(Swimming, SoftFinSwimsAlongTheHeading) {
+  const Swim s = swim(scene::load_world(world_path("amphibot_soft_fin")), "soft_fin");
+  EXPECT_GE(s.speed, 0.05);
+  EXPECT_LE(s.course, 30.0);
+  EXPECT_LE(std::abs(s.turn_rate), 1.5);
+}
+
 TEST(Swimming, PositiveBiasTurnsClockwise) {
   const scene::WorldConfig config = scene::load_world(world_path("amphibot_turn"));
   ASSERT_GT(parameter(config, "bias"), 0.0);
