@@ -130,12 +130,14 @@ TEST(SolidAttachment, TheLinkCarriesTheWeightOfTheSolidItWears) {
   for (std::size_t i = 0; i < world->solids.size(); ++i) solid_mass += world->solids.mass(i);
   const Eigen::Vector3d solid_start = centre();
   const double link_start = testing::link_state(*world, 0).center_of_mass.z();
-  double effort = 0.0, time = 0.0;
-  testing::run_in_memory(*world, 1.0, [&](const driver::World &w, const sph::StepStats &s) {
-    if (w.fluid.time() <= 0.6) return;
-    effort += s.dt * w.exchange.efforts.at(0);
-    time += s.dt;
-  });
+  double effort = 0.0, time = 0.0, longest = 0.0;
+  const driver::RunTotals totals =
+      testing::run_in_memory(*world, 1.0, [&](const driver::World &w, const sph::StepStats &s) {
+        longest = std::max(longest, s.dt);
+        if (w.fluid.time() <= 0.6) return;
+        effort += s.dt * w.exchange.efforts.at(0);
+        time += s.dt;
+      });
   effort /= time;
   const double weight = (kLinkMass + solid_mass) * 9.81;
   const double link_rise = testing::link_state(*world, 0).center_of_mass.z() - link_start;
@@ -145,6 +147,9 @@ TEST(SolidAttachment, TheLinkCarriesTheWeightOfTheSolidItWears) {
       "%.2f mm, cube %.2f mm; time step bound %.3g s\n",
       effort, weight, 100.0 * (effort / weight - 1.0), 1e3 * link_rise, 1e3 * solid_rise,
       world->carriage.max_time_step());
+  // The bound decided the steps, and summary.json says so.
+  EXPECT_LE(longest, world->carriage.max_time_step() * (1.0 + 1e-6));
+  EXPECT_GT(totals.limited_by[static_cast<std::size_t>(sph::TimeStepBound::solids)], 0);
   EXPECT_NEAR(effort, weight, 0.02 * weight);
   EXPECT_NEAR(solid_rise, link_rise, 1e-3);
   EXPECT_GT(link_rise, 0.02);

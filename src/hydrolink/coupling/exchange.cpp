@@ -42,7 +42,7 @@ rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_
 
 const sph::StepStats &step_fluid(sph::Simulation &fluid, EmittersAndSinks &flow,
                                  boundary::BoundarySet &boundary, const RigidSide &side,
-                                 Exchange &state, double max_dt) {
+                                 Exchange &state, double max_dt, sph::TimeStepBound limit) {
   const auto start = Clock::now();
   if (side.rigid) side.rigid->read_links(state.links);
   const auto flow_start = Clock::now();
@@ -50,7 +50,7 @@ const sph::StepStats &step_fluid(sph::Simulation &fluid, EmittersAndSinks &flow,
   const auto flow_end = Clock::now();
   boundary.update(state.links, fluid.particles().x, flow.escape_floor());
   const auto fluid_start = Clock::now();
-  const sph::StepStats &stats = fluid.step(boundary.view(), max_dt);
+  const sph::StepStats &stats = fluid.step(boundary.view(), max_dt, limit);
   const auto fluid_end = Clock::now();
   const std::vector<sph::BoundaryImpulse> &impulses = fluid.boundary_impulses();
   const std::vector<sph::BoundaryImpulse> &thrust = flow.reactions();

@@ -37,12 +37,13 @@ struct RigidSide {
   control::Controllers *controllers = nullptr;
 };
 
-// The fluid half of an exchange, no longer than max_dt: the link states at its start into
-// state.links, and the wrenches the fluid (and the emitters' thrust) put on them into
-// state.wrenches. Throws sph::DivergenceError.
+// The fluid half of an exchange, no longer than max_dt (a limit of kind `limit`, see
+// sph::Simulation::step): the link states at its start into state.links, and the wrenches the
+// fluid (and the emitters' thrust) put on them into state.wrenches. Throws
+// sph::DivergenceError.
 const sph::StepStats &step_fluid(sph::Simulation &fluid, EmittersAndSinks &flow,
                                  boundary::BoundarySet &boundary, const RigidSide &side,
-                                 Exchange &state, double max_dt);
+                                 Exchange &state, double max_dt, sph::TimeStepBound limit);
 
 // The rigid half of an exchange: dt in equal steps no longer than the rigid world's own, each
 // re-applying state.wrenches and the controllers' fresh efforts.

@@ -325,6 +325,12 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
       static_cast<float>(boundary::wall_friction_scale(model.kernel, 2.0 * r, spacing));
   std::vector<std::string> warnings = config.warnings;
   Solids solids = make_solids(config, model.kernel, r, warnings);
+  if (const double dt = solids.carriage.max_time_step(); dt < model.min_time_step)
+    warnings.push_back(fmt::format(
+        "{}: <attach>: the links carry solid particles stably only at steps up to {:.3g} s, "
+        "below min_time_step {:.3g} s: the run will be slow (a softer solid, a heavier link or "
+        "a smaller region allow longer steps)",
+        config.file, dt, model.min_time_step));
   boundary::BoundarySet boundary(
       boundary::StaticBoundary(config.static_collisions, 2.0 * r, spacing, model.kernel),
       boundary::MovingBoundary(config.links, 2.0 * r, spacing, model.kernel),
@@ -378,19 +384,27 @@ double seconds_since(Clock::time_point t) {
 
 }  // namespace
 
-const sph::StepStats &World::step(double max_dt) {
+double World::solids_time_step(double max_dt) const {
   const sph::FluidModel &model = fluid.model();
   // The solids' CFL condition, as the fluid's: no particle moves more than cfl 2 r in a step.
   const double speed = solids.max_speed();
   if (speed > 0.0) max_dt = std::min(max_dt, model.cfl * model.diameter() / speed);
-  max_dt = std::min(solid_walls.approach_time_step(solids, max_dt), carriage.max_time_step());
+  return std::min(solid_walls.approach_time_step(solids, max_dt), carriage.max_time_step());
+}
+
+const sph::StepStats &World::step(double max_dt) {
+  const double solid_dt = solids_time_step(max_dt);
+  const sph::TimeStepBound limit =
+      solid_dt < max_dt ? sph::TimeStepBound::solids : sph::TimeStepBound::output;
+  max_dt = solid_dt;
   if (!solids.empty()) {
     const auto start = Clock::now();
     boundary.place_solids(solids.x(), solids.v());
     exchange.boundary_seconds += seconds_since(start);
   }
   const coupling::RigidSide side{rigid.get(), &controllers};
-  const sph::StepStats &stats = coupling::step_fluid(fluid, flow, boundary, side, exchange, max_dt);
+  const sph::StepStats &stats =
+      coupling::step_fluid(fluid, flow, boundary, side, exchange, max_dt, limit);
   if (!solids.empty()) step_solids(stats.dt);
   if (rigid) coupling::advance_rigid(side, stats.dt, exchange);
   return stats;

@@ -41,6 +41,9 @@ struct World {
   std::vector<Vec3> fluid_impulse{};    // scratch of step(), per solid particle
 
  private:
+  // max_dt, or less where the solids need it (their CFL condition, their approach to walls, the
+  // links that carry them).
+  double solids_time_step(double max_dt) const;
   void step_solids(double dt);
 };
 

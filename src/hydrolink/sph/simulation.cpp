@@ -101,7 +101,8 @@ void Simulation::advect(const StepContext &ctx) {
   for (std::size_t i = 0; i < p.size(); ++i) p.x[i] += ctx.dt * p.v[i];
 }
 
-const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
+const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt,
+                                  TimeStepBound limit) {
   stats_ = {};
   StepContext ctx{model_, particles_, neighbors_, boundary,
                   work_,  stats_,     dt_,        0.0f,     equal_masses_};
@@ -113,7 +114,8 @@ const StepStats &Simulation::step(const BoundaryView &boundary, double max_dt) {
   for (std::size_t k = 0; k < forces_.size(); ++k)
     t.time(slot_.forces[k], [&] { forces_[k]->apply(ctx); });
   t.time(slot_.time_step, [&] {
-    ctx.dt = choose_time_step(ctx, solver_->max_time_step(), static_cast<float>(max_dt), time_);
+    ctx.dt =
+        choose_time_step(ctx, solver_->max_time_step(), static_cast<float>(max_dt), limit, time_);
   });
   t.time(slot_.predict, [&] { predict_velocity(ctx); });
   for (std::size_t k = 0; k < forces_.size(); ++k)

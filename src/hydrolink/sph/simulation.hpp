@@ -48,8 +48,10 @@ class Simulation {
   // The particles, to move between steps (emitters drive those in their nozzles).
   FluidParticles &particles_between_steps() { return particles_; }
 
-  // Advances by one step no longer than max_dt. Throws DivergenceError.
-  const StepStats &step(const BoundaryView &boundary, double max_dt);
+  // Advances by one step no longer than max_dt, a limit of kind `limit` (StepStats::limited_by
+  // names it when it decides). Throws DivergenceError.
+  const StepStats &step(const BoundaryView &boundary, double max_dt,
+                        TimeStepBound limit = TimeStepBound::output);
 
   const FluidModel &model() const { return model_; }
   const FluidParticles &particles() const { return particles_; }

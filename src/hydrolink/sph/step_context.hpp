@@ -20,10 +20,21 @@ struct Workspace {
 };
 
 // What decided a step's length (see choose_time_step).
-enum class TimeStepBound { cfl, max_time_step, gravity, capillary, solver, output, min_time_step };
-inline constexpr std::size_t kTimeStepBounds = 7;
+// `solids`: the elastic solids' own bounds (their CFL condition, their approach to walls, the
+// links that carry them), which the caller passes as its limit.
+enum class TimeStepBound {
+  cfl,
+  max_time_step,
+  gravity,
+  capillary,
+  solver,
+  output,
+  solids,
+  min_time_step
+};
+inline constexpr std::size_t kTimeStepBounds = 8;
 inline constexpr const char *kTimeStepBoundNames[kTimeStepBounds] = {
-    "cfl", "max_time_step", "gravity", "capillary", "solver", "output", "min_time_step"};
+    "cfl", "max_time_step", "gravity", "capillary", "solver", "output", "solids", "min_time_step"};
 
 struct StepStats {
   double dt = 0.0;

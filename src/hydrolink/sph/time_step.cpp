@@ -33,7 +33,8 @@ float capillary_time_step(const FluidModel &m) {
   return dt;
 }
 
-float choose_time_step(const StepContext &ctx, float bound, float limit, double time) {
+float choose_time_step(const StepContext &ctx, float bound, float limit, TimeStepBound limit_kind,
+                       double time) {
   const FluidParticles &p = ctx.particles;
   const FluidModel &m = ctx.model;
   TimeStepBound &by = ctx.stats.limited_by;
@@ -46,7 +47,7 @@ float choose_time_step(const StepContext &ctx, float bound, float limit, double 
   tighten(gravity_time_step(m), TimeStepBound::gravity);
   tighten(capillary_time_step(m), TimeStepBound::capillary);
   tighten(bound, TimeStepBound::solver);
-  tighten(limit, TimeStepBound::output);
+  tighten(limit, limit_kind);
   if (p.size() == 0) return dt;
   auto speed = [&](std::size_t i) { return (p.v[i] + ctx.previous_dt * p.a[i]).norm(); };
   const std::size_t fastest = deterministic_argmax(p.size(), speed);

@@ -40,8 +40,9 @@ float gravity_time_step(const FluidModel &model);
 float capillary_time_step(const FluidModel &model);
 
 // Returns the new time step and records in ctx.stats which bound decided it; `bound` is the
-// pressure solver's own limit and `limit` the caller's (e.g. to land on the next output frame).
-// Throws DivergenceError.
-float choose_time_step(const StepContext &ctx, float bound, float limit, double time);
+// pressure solver's own limit and `limit` the caller's, of kind `limit_kind` (output: to land
+// on the next output frame; solids). Throws DivergenceError.
+float choose_time_step(const StepContext &ctx, float bound, float limit, TimeStepBound limit_kind,
+                       double time);
 
 }  // namespace hydrolink::sph
