@@ -30,6 +30,16 @@ std::optional<sph::ElasticSolids::WallTouch> WallContact::nearest(const Vec3 &x,
   return best;
 }
 
+std::size_t WallContact::first_holding(const Vec3 &x, double depth) const {
+  std::size_t k = 0;
+  while (k < walls_.size() && !(walls_[k].distance(walls_[k].to_local * x, depth) < -depth)) ++k;
+  return k;
+}
+
+double WallContact::depth(std::size_t k, const Vec3 &x) const {
+  return -walls_[k].distance(walls_[k].to_local * x);
+}
+
 double WallContact::approach_time_step(const sph::ElasticSolids &solids, double max_dt) const {
   double dt = max_dt;
   if (walls_.empty()) return dt;

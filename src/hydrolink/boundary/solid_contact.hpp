@@ -1,3 +1,6 @@
+// The static walls as distance queries: the elastic solids' contact with them, and the
+// divergence watch's test for particles gone through them (driver/divergence_watch.hpp).
+//
 // Elastic solids against the static walls. A solid's surface lies a particle radius beyond its
 // outer particles (they fill its shapes on the lattice as fluid particles do), so the solids'
 // step keeps each free particle a radius from the walls (sph::ElasticSolids::Walls): this
@@ -24,8 +27,15 @@ class WallContact {
   // to each shape).
   WallContact(const std::vector<scene::Collision> &walls, double particle_radius);
 
+  bool empty() const { return walls_.empty(); }
+  std::size_t size() const { return walls_.size(); }
   // The wall nearest to x, if one is within `reach` of it.
   std::optional<sph::ElasticSolids::WallTouch> nearest(const Vec3 &x, double reach) const;
+  // The first wall (in the order of the collisions given) that x lies more than `depth`
+  // inside, or size().
+  std::size_t first_holding(const Vec3 &x, double depth) const;
+  // How deep x lies inside wall k, m (negative outside).
+  double depth(std::size_t k, const Vec3 &x) const;
   // The longest step, at most max_dt, over which no free particle of `solids` approaching a
   // wall comes nearer to it by more than kApproach radii. The solids' step finds contacts at its
   // start (and lands the particles that would end it in a wall): a particle that reaches a

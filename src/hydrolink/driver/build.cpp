@@ -360,7 +360,7 @@ std::unique_ptr<World> build_world(const scene::WorldConfig &config) {
                 std::move(solids.carriage)});
   world->config.warnings = std::move(warnings);
   // ShapeDistance keeps a pointer to its shape: the world's own copy of the collisions.
-  world->solid_walls = boundary::WallContact(world->config.static_collisions, r);
+  world->static_walls = boundary::WallContact(world->config.static_collisions, r);
   // Boundaries in place before the first step, for `info` and the first frame.
   if (world->rigid) {
     world->rigid->read_links(world->exchange.links);
@@ -389,7 +389,7 @@ double World::solids_time_step(double max_dt) const {
   // The solids' CFL condition, as the fluid's: no particle moves more than cfl 2 r in a step.
   const double speed = solids.max_speed();
   if (speed > 0.0) max_dt = std::min(max_dt, model.cfl * model.diameter() / speed);
-  return std::min(solid_walls.approach_time_step(solids, max_dt), carriage.max_time_step());
+  return std::min(static_walls.approach_time_step(solids, max_dt), carriage.max_time_step());
 }
 
 const sph::StepStats &World::step(double max_dt) {
@@ -418,7 +418,7 @@ void World::step_solids(double dt) {
   fluid_impulse.assign(solids.size(), Vec3::Zero());
   for (std::size_t i = 0; i < order.size(); ++i) fluid_impulse[order[i]] = on_boundary[i];
   carriage.place(exchange.links, solids);
-  solids.step(dt, config.gravity, fluid_impulse, solid_walls.walls());
+  solids.step(dt, config.gravity, fluid_impulse, static_walls.walls());
   carriage.add_reactions(solids, exchange.links, dt, exchange.wrenches);
   solid_seconds += seconds_since(start);
   const double speed = solids.max_speed(), limit = fluid.model().speed_limit();

@@ -37,7 +37,7 @@ struct World {
   // carried particles' reactions.
   const sph::StepStats &step(double max_dt);
 
-  boundary::WallContact solid_walls{};  // the static walls, as the solids touch them
+  boundary::WallContact static_walls{};  // the static collisions' distance queries
   std::vector<Vec3> fluid_impulse{};    // scratch of step(), per solid particle
 
  private:

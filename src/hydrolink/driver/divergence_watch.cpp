@@ -27,10 +27,6 @@ double one_radius_fall(const World &world, double mass) {
 }  // namespace
 
 DivergenceWatch::DivergenceWatch(const World &world) {
-  for (const scene::Collision &c : world.config.static_collisions) {
-    walls_.emplace_back(c.shape);
-    to_wall_.push_back(c.pose.inverse());
-  }
   const Energies start = measure(world);
   start_energy_window(world, start);
   budget_start_ = start.mechanical;
@@ -94,7 +90,8 @@ void DivergenceWatch::check(const World &world, const sph::StepStats &stats) {
 // particle less than a diameter per step, so none gets deeper than the wall layer's support
 // without being seen here first.
 void DivergenceWatch::check_walls(const World &world) const {
-  if (walls_.empty()) return;
+  const boundary::WallContact &walls = world.static_walls;
+  if (walls.empty()) return;
   const sph::FluidParticles &p = world.fluid.particles();
   const sph::BoundaryView view = world.boundary.view();
   const sph::Neighbors &n = world.fluid.neighbors();
@@ -106,7 +103,7 @@ void DivergenceWatch::check_walls(const World &world) const {
     bool near_wall = false;
     for (const sph::BoundaryPair &q : n.boundary.of(i)) near_wall |= view.owner[q.b] == 0;
     if (!near_wall) continue;
-    if (wall_holding(p.x[i].cast<double>(), r) == walls_.size()) continue;
+    if (walls.first_holding(p.x[i].cast<double>(), r) == walls.size()) continue;
     std::int64_t seen = first.load();
     while (i < seen && !first.compare_exchange_weak(seen, i)) {
     }
@@ -119,33 +116,28 @@ void DivergenceWatch::check_walls(const World &world) const {
 // Free solid particles: the walls keep them a radius out, so one a radius inside has gone
 // through (a step too long for its speed).
 void DivergenceWatch::check_solid_walls(const World &world) const {
-  if (walls_.empty()) return;
+  const boundary::WallContact &walls = world.static_walls;
+  if (walls.empty()) return;
   const sph::ElasticSolids &s = world.solids;
   const double r = world.fluid.model().particle_radius;
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (!s.held()[i] && wall_holding(s.x()[i], r) < walls_.size())
+    if (!s.held()[i] && walls.first_holding(s.x()[i], r) < walls.size())
       throw_inside(world,
                    fmt::format("particle {} of solid '{}'", i - s.bodies()[s.body_of()[i]].first,
                                s.bodies()[s.body_of()[i]].name),
                    s.x()[i]);
 }
 
-std::size_t DivergenceWatch::wall_holding(const Vec3 &x, double r) const {
-  std::size_t k = 0;
-  while (k < walls_.size() && !(walls_[k](to_wall_[k] * x, r) < -r)) ++k;
-  return k;
-}
-
 void DivergenceWatch::throw_inside(const World &world, const std::string &what,
                                    const Vec3 &x) const {
   const double r = world.fluid.model().particle_radius;
-  const std::size_t k = wall_holding(x, r);
+  const std::size_t k = world.static_walls.first_holding(x, r);
   const scene::Collision &c = world.config.static_collisions[k];
   throw sph::DivergenceError(
       world.fluid.time(), "wall",
       fmt::format("{} at ({:.4g}, {:.4g}, {:.4g}) m is {:.3g} m inside the static collision '{}' "
                   "of model '{}' ({}), deeper than one particle radius ({:.3g} m)",
-                  what, x.x(), x.y(), x.z(), -walls_[k](to_wall_[k] * x), c.name, c.model,
+                  what, x.x(), x.y(), x.z(), world.static_walls.depth(k, x), c.name, c.model,
                   c.location, r));
 }
 

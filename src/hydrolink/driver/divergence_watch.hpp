@@ -12,11 +12,9 @@
 // Each throws sph::DivergenceError naming the check, the time and the particle or the amounts.
 #pragma once
 
-#include "hydrolink/boundary/sampling.hpp"
 #include "hydrolink/driver/build.hpp"
 
 #include <string>
-#include <vector>
 
 namespace hydrolink::driver {
 
@@ -32,8 +30,6 @@ class DivergenceWatch {
  private:
   void check_walls(const World &world) const;
   void check_solid_walls(const World &world) const;
-  // The first static collision that x is more than r inside, or walls_.size().
-  std::size_t wall_holding(const Vec3 &x, double r) const;
   [[noreturn]] void throw_inside(const World &world, const std::string &what, const Vec3 &x) const;
   struct Energies {
     double kinetic = 0.0, mechanical = 0.0;  // of the fluid, J
@@ -49,8 +45,6 @@ class DivergenceWatch {
   void start_energy_window(const World &world, const Energies &now);
   void check_time_step(const World &world, const sph::StepStats &stats);
 
-  std::vector<boundary::ShapeDistance> walls_;
-  std::vector<Eigen::Isometry3d> to_wall_;  // world frame to each static collision's frame
   double window_start_ = 0.0, window_energy_ = 0.0, window_supply_ = 0.0;
   double noise_ = 0.0;  // J, see check_energy
   // See check_energy_budget: the fluid's mechanical energy at the start, what the emitters,

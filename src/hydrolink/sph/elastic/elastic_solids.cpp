@@ -244,16 +244,19 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
   return stats;
 }
 
+Vec3 ElasticSolids::constraint_impulse(std::size_t i, const Scheme &s) const {
+  return mass_[i] * s.inertia * v_[i] - s.stiffness * product_[i] - rhs_[i];
+}
+
 void ElasticSolids::held_reactions(const Body &b, const Scheme &s, const Vec3 &gravity) {
-  // rhs - A v' is the impulse that kept a held particle on its path; less its momentum change
-  // and weight (and the mass damping, a drag on moving through space, which the holder does not
-  // feel), it is dt f + J.
+  // Less what the holder gave a held particle, its own momentum change and weight (and the mass
+  // damping, a drag on moving through space, which the holder does not feel) leave dt f + J.
   forces(b, v_, false, product_);  // -K v'
   for (std::size_t i = b.first; i < b.first + b.count; ++i)
-    held_impulse_[i] =
-        held_[i]
-            ? Vec3(rhs_[i] - mass_[i] * (previous_[i] + s.dt * gravity) + s.stiffness * product_[i])
-            : Vec3::Zero();
+    held_impulse_[i] = held_[i]
+                           ? Vec3(mass_[i] * (s.inertia * v_[i] - previous_[i] - s.dt * gravity) -
+                                  constraint_impulse(i, s))
+                           : Vec3::Zero();
 }
 
 void ElasticSolids::start_contacts(const Body &b, const Walls &walls) {
@@ -276,9 +279,8 @@ bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls 
   bool changed = false;
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
     if (freedom_[i] == Freedom::along) {
-      // The wall's impulse, (A v' - rhs) . n: a contact that pulls lets go.
-      const Vec3 taken = mass_[i] * s.inertia * v_[i] - s.stiffness * product_[i] - rhs_[i];
-      if (taken.dot(normal_[i]) < 0.0) {
+      // A contact whose wall pulls lets go.
+      if (constraint_impulse(i, s).dot(normal_[i]) < 0.0) {
         freedom_[i] = Freedom::free;
         changed = true;
       }

@@ -177,6 +177,9 @@ class ElasticSolids {
   // changed.
   bool update_contacts(const Body &b, const Scheme &s, const Walls &walls);
   Stats conjugate_gradients(const Body &b, const Scheme &s);
+  // (A v' - rhs)_i, given product_ = -K v': the impulse that what constrains particle i (its
+  // wall, its holder) gave it over the step.
+  Vec3 constraint_impulse(std::size_t i, const Scheme &s) const;
   // What the elastic forces and the fluid put on b's held particles over the step, into
   // held_impulse_.
   void held_reactions(const Body &b, const Scheme &s, const Vec3 &gravity);
