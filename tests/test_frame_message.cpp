@@ -33,13 +33,14 @@ TEST(FrameMessage, FieldsSitAtTheDocumentedOffsets) {
   solids.x = {Vec3f(0, 0, 1), Vec3f(0, 0, 2), Vec3f(0.5f, 0, 3)};
   solids.von_mises = {10.0f, 20.0f, 30.0f};
   solids.solid = {0, 0, 1};
-  const std::string m = view::encode_frame(1.25, fluid, bodies, solids, {true, true, 0.5});
+  const std::string m = view::encode_frame(1.25, 0.004, fluid, bodies, solids, {true, true, 0.5});
 
   const std::size_t n = 2, nv = 3, nt = 1, ns = 3;
   ASSERT_EQ(m.size(), 40 + 4 * (3 * n + 4 * n) + 4 * (3 * nv + 3 * nt + nt) + 4 * 5 * ns);
   EXPECT_EQ(m.substr(0, 4), "HLF3");
   EXPECT_EQ(at<std::uint32_t>(m, 4), n);
   EXPECT_EQ(at<double>(m, 8), 1.25);
+  EXPECT_EQ(at<float>(m, 16), 0.004f);
   EXPECT_EQ(at<std::uint32_t>(m, 20), nv);
   EXPECT_EQ(at<std::uint32_t>(m, 24), nt);
   EXPECT_EQ(at<std::uint32_t>(m, 28), 3u);  // live and paused
@@ -73,7 +74,7 @@ TEST(FrameMessage, FieldsSitAtTheDocumentedOffsets) {
             << " solid particles\n";
 
   // A replay frame says neither live nor paused.
-  EXPECT_EQ(at<std::uint32_t>(view::encode_frame(0.0, fluid, bodies, {}), 28), 0u);
+  EXPECT_EQ(at<std::uint32_t>(view::encode_frame(0.0, 0.004, fluid, bodies, {}), 28), 0u);
 }
 
 }  // namespace

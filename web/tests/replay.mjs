@@ -2,9 +2,9 @@
 //   node web/tests/replay.mjs URL RUN_DIR   (from web/, so that playwright-core resolves)
 // It loads frame 0 with the particle count of frames.csv; the timeline moves to a chosen frame
 // whose time and particle count match frames.csv; the water is drawn where the particles are
-// (their pixels blue) and nowhere away from them, and a world's first solid likewise (green),
-// which coloured by stress has a range and is green no more; the step buttons and play move
-// forward in time; a second page watches at the same time.
+// (their pixels blue, at the frame's particle radius) and nowhere away from them, and a world's
+// first solid likewise (green), which coloured by stress has a range and is green no more; the
+// step buttons and play move forward in time; a second page watches at the same time.
 import { checkDrawn, colourShares, launch, particlesOf } from './page_checks.mjs';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -47,6 +47,9 @@ try {
   if (process.env.HYDROLINK_SCREENSHOT) await page.screenshot({ path: process.env.HYDROLINK_SCREENSHOT });
   if (Number(s.solidParticles) !== solids.all.length) fail(`${s.solidParticles} solid particles, the frame ${solids.all.length}`);
   if (!fluid.all.length && !solids.all.length) fail('a frame with neither fluid nor solid particles');
+  // The particles are drawn at their radius: a world with only solids has one too.
+  const radius = new DataView(buffer).getFloat32(16, true);
+  if (!(radius > 0)) fail(`particle radius ${radius} in the frame`);
   // Each drawn where its particles are, in a world that has it.
   if (fluid.all.length) checkDrawn(await colourShares(page, fluid.samples, fluid.all), fluid.samples.length, fail);
   if (solids.all.length) {

@@ -16,8 +16,9 @@ void put(std::string &out, const T &value) {
 
 }  // namespace
 
-std::string encode_frame(double time, const io::FluidFrame &fluid, const io::SurfaceFrame &bodies,
-                         const io::SolidParticles &solids, const RunStatus &status) {
+std::string encode_frame(double time, double particle_radius, const io::FluidFrame &fluid,
+                         const io::SurfaceFrame &bodies, const io::SolidParticles &solids,
+                         const RunStatus &status) {
   const auto n = std::uint32_t(fluid.x.size());
   const auto nv = std::uint32_t(bodies.vertices.size()),
              nt = std::uint32_t(bodies.triangles.size()), ns = std::uint32_t(solids.size());
@@ -27,7 +28,7 @@ std::string encode_frame(double time, const io::FluidFrame &fluid, const io::Sur
   out.append("HLF3", 4);
   put(out, n);
   put(out, time);
-  put(out, float(fluid.particle_radius));
+  put(out, float(particle_radius));
   put(out, nv);
   put(out, nt);
   put(out, std::uint32_t(status.live) | std::uint32_t(status.paused) << 1);

@@ -36,7 +36,9 @@ struct RunStatus {
   double real_time_factor = 0.0;
 };
 
-std::string encode_frame(double time, const io::FluidFrame &fluid, const io::SurfaceFrame &bodies,
-                         const io::SolidParticles &solids, const RunStatus &status = {});
+// `particle_radius`: of the fluid and the solids alike (a world may have only solids).
+std::string encode_frame(double time, double particle_radius, const io::FluidFrame &fluid,
+                         const io::SurfaceFrame &bodies, const io::SolidParticles &solids,
+                         const RunStatus &status = {});
 
 }  // namespace hydrolink::view

@@ -89,9 +89,10 @@ void LiveView::encode_loop() {
     const std::shared_ptr<const io::Snapshot> snapshot = snapshot_;
     const RunStatus status{true, snapshot_paused_, real_time_factor_};
     lock.unlock();
-    const auto message = std::make_shared<const std::string>(encode_frame(
-        snapshot->time, io::fluid_frame(snapshot->particles, snapshot->time, particle_radius_),
-        surfaces_.place(snapshot->links, snapshot->time), snapshot->solids, status));
+    const auto message = std::make_shared<const std::string>(
+        encode_frame(snapshot->time, particle_radius_,
+                     io::fluid_frame(snapshot->particles, snapshot->time, particle_radius_),
+                     surfaces_.place(snapshot->links, snapshot->time), snapshot->solids, status));
     server_->broadcast()->send(message);
     lock.lock();
   }

@@ -68,7 +68,7 @@ std::map<std::string, Handler> replay_routes(const std::filesystem::path &dir) {
       if (row.frame == frame) {
         const io::OutputFrame f = io::read_output_frame(dir, row);
         return Response{200, "application/octet-stream",
-                        encode_frame(row.time, f.fluid, f.surfaces, f.solids)};
+                        encode_frame(row.time, f.particle_radius, f.fluid, f.surfaces, f.solids)};
       }
     return Response{404, "text/plain", "no such frame\n"};
   };
