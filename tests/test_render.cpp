@@ -81,6 +81,22 @@ TEST(Render, NearerSphereHidesFartherInEitherOrderAndSpheresLandWhereTheyProject
   }
 }
 
+// The colour bar explains the fluid's colours: drawn with fluid particles (the middle of the
+// bar, at (300, 74) in a 320 x 240 picture, is not the background), left out without.
+TEST(Render, ColourBarOnlyWithFluid) {
+  for (const std::size_t particles : {0, 10}) {
+    Canvas c(320, 240, kBackground, kBackground);
+    render::Picture picture(c);
+    picture.draw({0.0, particles, render::ColorBy::speed, 0.0, 1.0});
+    const std::vector<std::uint8_t> rgb = picture.rgb24();
+    const std::size_t at = 3 * (74 * 320 + 300);
+    const Rgb pixel(rgb[at] / 255.0f, rgb[at + 1] / 255.0f, rgb[at + 2] / 255.0f);
+    std::printf("  %zu particles: (%.2f %.2f %.2f) where the bar goes\n", particles, pixel.x(),
+                pixel.y(), pixel.z());
+    EXPECT_EQ((pixel - kBackground).norm() > 0.05f, particles > 0);
+  }
+}
+
 TEST(Render, GroundReachingBehindTheEyeIsCutAtTheNearPlaneAndFillsBelowTheHorizon) {
   const render::Camera camera{Vec3(0, 0, 1), Vec3(0, 10, 1), 60.0};  // level, 1 m above ground
   const Projection p(camera, 160, 120);

@@ -69,10 +69,13 @@ void Picture::draw(const Overlay &overlay) {
   cairo_set_source_rgb(cr.get(), 0.15, 0.15, 0.18);
   text(cr.get(), font, 1.6 * font, fmt::format("t = {:.3f} s", overlay.time));
   text(cr.get(), font, 3.0 * font, fmt::format("{} particles", overlay.particles));
-  if (overlay.color_by == ColorBy::phase)
-    phase_legend(cr.get(), overlay, font);
-  else
-    colour_bar(cr.get(), overlay, font);
+  // The legend is the fluid's: a frame without fluid (only solids) has nothing for it.
+  if (overlay.particles > 0) {
+    if (overlay.color_by == ColorBy::phase)
+      phase_legend(cr.get(), overlay, font);
+    else
+      colour_bar(cr.get(), overlay, font);
+  }
   cairo_surface_flush(surface_.get());
 }
 
