@@ -208,7 +208,9 @@ TEST(Elastic, HangingBarContractsByThePoissonRatio) {
         poisson, stretch, narrowing, -narrowing / stretch, 100.0 * volume,
         100.0 * (1.0 - 2.0 * poisson) * stretch);
     EXPECT_NEAR(-narrowing / stretch / poisson, 1.0, 0.10);
-    if (poisson > 0.45) EXPECT_LT(std::abs(volume), 0.01);
+    if (poisson > 0.45) {
+      EXPECT_LT(std::abs(volume), 0.01);
+    }
   }
 }
 
