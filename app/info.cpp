@@ -111,9 +111,11 @@ void print_solids(std::ostream &out, const driver::World &world) {
     for (std::size_t i = b.first; i < b.first + b.count; ++i) held += world.solids.held()[i];
     fmt::print(out,
                "  solid '{}': {} particles ({} held), density {} kg/m^3, E {} Pa, nu {}, "
-               "damping {} 1/s, grid damping {}, zero-energy stiffness {}, solver tolerance {}\n",
+               "damping {} 1/s, grid damping {}, step dissipation {}, zero-energy stiffness {}, "
+               "solver tolerance {}, friction {}, creep speed {} m/s\n",
                b.name, b.count, held, b.density, b.young_modulus, b.poisson_ratio, b.damping,
-               b.grid_damping, b.zero_energy_stiffness, b.tolerance);
+               b.grid_damping, b.step_dissipation, b.zero_energy_stiffness, b.tolerance, b.friction,
+               b.creep_speed);
   }
   if (!world.carriage.empty())
     fmt::print(out,

@@ -1,6 +1,6 @@
 // Elastic solids against static walls (boundary/solid_contact.hpp): a cube dropped on a floor
 // comes to rest on it, and one on a slope (gravity tilted by 30 degrees) slides down it at
-// g sin 30, the contact frictionless, without lifting off or sinking in.
+// g sin 30 without lifting off or sinking in, frictionless, or as Coulomb's friction has it.
 #include "body_worlds.hpp"
 #include "hydrolink/driver/divergence_watch.hpp"
 #include "hydrolink/sph/time_step.hpp"
@@ -17,8 +17,9 @@ namespace {
 constexpr double kG = 9.81, kSide = 0.04, kRadius = 0.0025;
 
 // A floor (the top of a box at z = 0) and a rubber cube of side 4 cm whose bottom starts
-// `height` above it, under gravity tilted by `slope` (rad) towards +x.
-std::string cube_on_floor(double height, double slope) {
+// `height` above it, under gravity tilted by `slope` (rad) towards +x, with Coulomb's
+// coefficient `friction` against the floor.
+std::string cube_on_floor(double height, double slope, double friction = 0.0) {
   return fmt::format(
       R"(<?xml version="1.0"?>
 <sdf version="1.9"><world name="cube_on_floor">
@@ -28,12 +29,12 @@ std::string cube_on_floor(double height, double slope) {
       <geometry><box><size>1 1 0.1</size></box></geometry></collision></link></model>
   <plugin filename="hydrolink" name="hydrolink::Fluid">
     <particle_radius>{2}</particle_radius>
-    <solid name="cube"><young_modulus>1e6</young_modulus>
+    <solid name="cube"><young_modulus>1e6</young_modulus><friction>{5}</friction>
       <shape><pose>0 0 {3} 0 0 0</pose>
         <geometry><box><size>{4} {4} {4}</size></box></geometry></shape></solid>
   </plugin></world></sdf>
 )",
-      kG * std::sin(slope), -kG * std::cos(slope), kRadius, height + kSide / 2, kSide);
+      kG * std::sin(slope), -kG * std::cos(slope), kRadius, height + kSide / 2, kSide, friction);
 }
 
 struct Motion {
@@ -101,6 +102,38 @@ TEST(SolidContact, CubeOnASlopeSlides) {
   EXPECT_NEAR(m.lowest, kRadius, 0.1 * kRadius);
 }
 
+// With friction mu on the same slope: at mu = 0.3 and 0.5 it slides at g (sin 30 - mu cos 30)
+// within 5 % between 0.1 s and 0.3 s; at mu = 0.8, above tan 30 = 0.577, it holds, its centre
+// moving less than a tenth of a radius down the slope in 0.3 s (the creep speed, 1 mm/s, times
+// tan 30 / mu and 0.3 s is 0.22 mm).
+TEST(SolidContact, FrictionSlowsOrHoldsTheCubeOnASlope) {
+  const double slope = std::numbers::pi / 6;
+  for (const double mu : {0.3, 0.5, 0.8}) {
+    auto world = build(cube_on_floor(0.0, slope, mu), "cube_on_rough_slope");
+    const double x0 = motion(world->solids).centre.x();
+    double t1 = -1.0, v1 = 0.0;
+    testing::run_in_memory(*world, 0.3, [&](const driver::World &w, const sph::StepStats &) {
+      if (t1 < 0.0 && w.fluid.time() >= 0.1) {
+        t1 = w.fluid.time();
+        v1 = motion(w.solids).velocity.x();
+      }
+    });
+    const Motion m = motion(world->solids);
+    const double a = (m.velocity.x() - v1) / (world->fluid.time() - t1);
+    const double expected = std::max(0.0, kG * (std::sin(slope) - mu * std::cos(slope)));
+    std::printf(
+        "  mu %.1f: acceleration along the slope %.4f m/s^2, Coulomb %.4f m/s^2; moved %.4f mm "
+        "in 0.3 s; lowest particle %.3f mm up\n",
+        mu, a, expected, 1e3 * (m.centre.x() - x0), 1e3 * m.lowest);
+    if (expected > 0.0) {
+      EXPECT_NEAR(a, expected, 0.05 * expected);
+    } else {
+      EXPECT_LT(std::abs(m.centre.x() - x0), 0.1 * kRadius);
+    }
+    EXPECT_NEAR(m.lowest, kRadius, 0.1 * kRadius);
+  }
+}
+
 // A stone-heavy ball (2500 kg/m^3, radius 3 cm on 4 mm particles) of Young's modulus E dropped
 // from 9 cm onto the floor.
 std::string ball_on_floor(double young_modulus) {
@@ -148,7 +181,9 @@ TEST(SolidContact, DroppedBallsComeToRest) {
         young, 100.0 * (most / start - 1.0), start, 1e3 * m.lowest, m.velocity.norm(), fastest);
     EXPECT_LT(most, 1.001 * start);
     EXPECT_NEAR(m.lowest, 0.004, 0.0004);
-    if (young >= 1e8) EXPECT_LT(m.velocity.norm(), 0.0133);
+    if (young >= 1e8) {
+      EXPECT_LT(m.velocity.norm(), 0.0133);
+    }
   }
 }
 

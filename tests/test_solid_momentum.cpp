@@ -1,9 +1,9 @@
 // Every coupling of the elastic solids at once, with nothing outside to take momentum (no wall):
 // a free cube link wears a rubber beam (its root carried, <attach><link>), a ball of water
 // falls onto the beam's free part (solid and fluid), and a free rubber ball hits the link's far
-// face (solid and moving link). In zero gravity the momentum of water, solids and link together
-// stays what it was; under gravity, everything falling freely, it grows by the total weight
-// times the time (Newton's third law in every exchange).
+// face obliquely, with friction (solid and moving link). In zero gravity the momentum of water,
+// solids and link together stays what it was; under gravity, everything falling freely, it grows by
+// the total weight times the time (Newton's third law in every exchange).
 #include "body_worlds.hpp"
 #include "validation_support.hpp"
 
@@ -41,9 +41,9 @@ std::string all_couplings_world(const std::string &gravity) {
       <attach><link>hub::link</link><geometry><box><size>0.04 0.04 0.04</size></box></geometry>
       </attach>
     </solid>
-    <solid name="ball"><young_modulus>2e5</young_modulus>
+    <solid name="ball"><young_modulus>2e5</young_modulus><friction>1</friction>
       <shape><pose>-0.06 0 0 0 0 0</pose><geometry><sphere><radius>0.02</radius></sphere>
-      </geometry><velocity>0.5 0 0</velocity></shape>
+      </geometry><velocity>0.5 0 0.25</velocity></shape>
     </solid>
   </plugin></world></sdf>
 )",
@@ -93,10 +93,12 @@ TEST(SolidMomentum, WaterSolidsAndALinkTogetherKeepTheirMomentum) {
       end.link.x() - start.link.x(), end.link.z() - start.link.z(),
       drift / start.total().norm());
   // Each exchange happened: the water gave the beam a good part of its momentum, the ball the
-  // link a good part of its own.
+  // link a good part of its own, and friction took a tenth of the ball's momentum along the face
+  // (without it, it keeps that, the face frictionless).
   EXPECT_GT(end.fluid.z() - start.fluid.z(), 0.1 * std::abs(start.fluid.z()));
   EXPECT_LT(end.ball.x() - start.ball.x(), -0.1 * start.ball.x());
   EXPECT_GT(end.link.x() - start.link.x(), 0.05 * start.ball.x());
+  EXPECT_LT(end.ball.z() - start.ball.z(), -0.1 * start.ball.z());
   // The solids' solve stops at a relative residual of 1e-6, the carried particles' reaction is
   // explicit: 1e-4 of the momentum, as for a carried beam alone (test_solid_attachment).
   EXPECT_LT(drift, 1e-4 * start.total().norm());

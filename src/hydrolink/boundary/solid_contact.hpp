@@ -7,10 +7,8 @@
 // (sph::ElasticSolids::Walls): this tells it the nearest wall, its outward normal and its
 // velocity there. Static walls take the contacts' impulses without moving; a link takes them as
 // a wrench, constant over the exchange as the fluid's (Newton's third law). A solid does not
-// touch the links that carry it. Friction is not built: Coulomb's, applied per particle after the
-// solve (Bridson et al. 2002) or by holding contacts stuck in the solve, held a cube on a 30 degree
-// slope less at mu = 0.8 than at 0.4, because each change of contact sets off particle-scale
-// vibrations.
+// touch the links that carry it. Friction (a solid's <friction>) acts in the solids' solve
+// (sph/elastic/elastic_solids.hpp), against static walls and links alike.
 #pragma once
 
 #include "hydrolink/boundary/sampling.hpp"

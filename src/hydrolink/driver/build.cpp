@@ -199,7 +199,8 @@ Solids make_solids(const scene::WorldConfig &config, const sph::AnyKernel &kerne
                       m.number(sph::kYoungModulus), m.number(sph::kPoissonRatio),
                       m.number(sph::kSolidDamping), m.number(sph::kZeroEnergyStiffness),
                       m.number(sph::kSolidTolerance), m.number(sph::kGridDamping),
-                      m.number(sph::kStepDissipation)});
+                      m.number(sph::kStepDissipation), m.number(sph::kSolidFriction),
+                      m.number(sph::kCreepSpeed)});
   }
   if (rest.empty()) return {};
   sph::ElasticSolids solids(std::move(bodies), std::move(rest), std::move(velocity),

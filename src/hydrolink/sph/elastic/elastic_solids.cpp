@@ -87,6 +87,8 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
   contact_wall_.assign(n, kNone);
   mover_of_.assign(n, kNone);
   gap_.assign(n, 0.0);
+  start_slip_.assign(n, 0.0);
+  friction_weight_.assign(n, 0.0);
   rhs_base_.assign(n, Vec3::Zero());
   expanded_.assign(n, Vec3::Zero());
   // A Jacobi preconditioner: the diagonal of the elastic Hessian's mu and zero-energy parts,
@@ -238,6 +240,29 @@ void ElasticSolids::add_to_movers(const Body &b, std::span<const Vec3> f,
   }
 }
 
+Vec3 ElasticSolids::wall_velocity(std::size_t i, std::span<const Vec6> w) const {
+  if (freedom_[i] != Freedom::moving) return Vec3::Zero();
+  return mover_velocity(mover_of_[i], w[mover_of_[i]], x_[i]);
+}
+
+Vec3 ElasticSolids::slip(std::size_t i, const Vec3 &u, const Vec3 &wall) const {
+  const Vec3 relative = u - wall;
+  return relative - normal_[i].dot(relative) * normal_[i];
+}
+
+void ElasticSolids::add_friction(const Body &b, std::span<const Vec3> u, std::span<const Vec6> w,
+                                 double sign, std::span<Vec3> out,
+                                 std::span<Vec6> mover_out) const {
+  for (std::size_t i = b.first; i < b.first + b.count; ++i) {
+    if (friction_weight_[i] == 0.0) continue;
+    const Vec3 f = sign * friction_weight_[i] * slip(i, u[i], wall_velocity(i, w));
+    out[i] += f;
+    if (freedom_[i] != Freedom::moving) continue;
+    mover_out[mover_of_[i]].head<3>() -= f;
+    mover_out[mover_of_[i]].tail<3>() -= (x_[i] - movers_[mover_of_[i]].centre).cross(f);
+  }
+}
+
 void ElasticSolids::full_product(const Body &b, const Scheme &s, std::span<const Vec3> u,
                                  std::span<Vec3> out) {
   forces(b, u, false, out);
@@ -261,10 +286,12 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
     out << movers_[m].mass * w.head<3>(), movers_[m].inertia * w.tail<3>();
     return out;
   };
-  // The full product A u into product_, reduced onto the free directions and the movers.
-  const auto reduce = [&](std::span<const Vec6> w) {
+  // The full product A (u, w) into product_ (its elastic part there already), reduced onto the
+  // free directions and the movers.
+  const auto reduce = [&](std::span<const Vec3> u, std::span<const Vec6> w) {
     for (std::size_t m = 0; m < movers; ++m) mover_product_[m] = inertia(m, w[m]);
     add_to_movers(b, product_, mover_product_);
+    add_friction(b, u, w, 1.0, product_, mover_product_);
     for (std::size_t m = 0; m < movers; ++m)
       if (!active_[m]) mover_product_[m].setZero();
     for (std::size_t i = first; i < first + n; ++i) product_[i] = filter(i, product_[i]);
@@ -290,12 +317,18 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
     Vec6 j;
     j << normal_[i], (x_[i] - movers_[m].centre).cross(normal_[i]);
     block[m] += (mass_[i] * s.inertia + s.stiffness * diagonal_[i]) * j * j.transpose();
+    // The friction's: its slip moves with the body's velocity along the wall.
+    const Eigen::Matrix3d along = Eigen::Matrix3d::Identity() - normal_[i] * normal_[i].transpose();
+    Eigen::Matrix<double, 3, 6> slip;
+    slip << along, -along * cross_matrix(x_[i] - movers_[m].centre);
+    block[m] += friction_weight_[i] * slip.transpose() * slip;
   }
   std::vector<Eigen::LDLT<Mat6>> blocks(block.begin(), block.end());
   const auto precondition = [&] {
     for (std::size_t i = first; i < first + n; ++i)
       preconditioned_[i] =
-          filter(i, residual_[i] / (mass_[i] * s.inertia + s.stiffness * diagonal_[i]));
+          filter(i, residual_[i] /
+                        (mass_[i] * s.inertia + s.stiffness * diagonal_[i] + friction_weight_[i]));
     for (std::size_t m = 0; m < movers; ++m)
       mover_preconditioned_[m] = blocks[m].solve(mover_residual_[m]);
   };
@@ -309,6 +342,7 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
     mover_residual_[m] = active_[m] ? Vec6(start - inertia(m, mover_v_[m])) : Vec6::Zero();
   }
   add_to_movers(b, residual_, mover_residual_);
+  add_friction(b, v_, mover_v_, -1.0, residual_, mover_residual_);
   for (std::size_t i = first; i < first + n; ++i) residual_[i] = filter(i, residual_[i]);
   const double rhs_norm =
       std::sqrt(dot_all(residual_, mover_residual_, residual_, mover_residual_));
@@ -333,7 +367,7 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
       }
     }
     full_product(b, s, expanded_, product_);
-    reduce(mover_direction_);
+    reduce(expanded_, mover_direction_);
     const double alpha = rz / dot_all(direction_, mover_direction_, product_, mover_product_);
     for (std::size_t i = first; i < first + n; ++i) {
       v_[i] += alpha * expanded_[i];
@@ -375,8 +409,8 @@ void ElasticSolids::reactions(const Body &b, const Scheme &s, const Vec3 &gravit
                                   constraint_impulse(i, s))
                            : Vec3::Zero();
     if (freedom_[i] == Freedom::along || freedom_[i] == Freedom::moving)
-      wall_impulses_.push_back({static_cast<std::uint32_t>(i), contact_wall_[i],
-                                constraint_impulse(i, s).dot(normal_[i]) * normal_[i], x_[i]});
+      wall_impulses_.push_back(
+          {static_cast<std::uint32_t>(i), contact_wall_[i], constraint_impulse(i, s), x_[i]});
   }
 }
 
@@ -385,11 +419,13 @@ void ElasticSolids::touch(std::size_t i, const WallTouch &touch, double distance
   normal_[i] = touch.normal;
   contact_wall_[i] = touch.wall;
   mover_of_[i] = touch.mover;
-  if (touch.mover == kNone) {
-    freedom_[i] = Freedom::along;
-    return;
-  }
-  freedom_[i] = Freedom::moving;
+  freedom_[i] = touch.mover == kNone ? Freedom::along : Freedom::moving;
+  friction_weight_[i] = 0.0;
+  const Vec3 wall = touch.mover == kNone
+                        ? Vec3::Zero()
+                        : mover_velocity(touch.mover, mover_start(touch.mover), x_[i]);
+  start_slip_[i] = slip(i, v0, wall).norm();
+  if (touch.mover == kNone) return;
   // The particle's step moves it along the normal by dt ((1 - theta) v0 + theta v'), v' the
   // mover's velocity there at the end; the mover's surface moves by dt (u0 + v') / 2 (the rigid
   // engine's constant force). The gap puts the particle a radius out at the end (but for the
@@ -415,6 +451,7 @@ void ElasticSolids::start_contacts(const Body &b, const Walls &walls, const Sche
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
     freedom_[i] = held_[i] ? Freedom::none : Freedom::free;
     contact_wall_[i] = mover_of_[i] = kNone;
+    friction_weight_[i] = 0.0;
     if (held_[i] || !walls) continue;
     const auto t = walls(x_[i], skin, body_of_[i]);
     if (!t || !(t->distance < skin)) continue;
@@ -439,12 +476,23 @@ bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls 
   bool changed = false;
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
     if (freedom_[i] == Freedom::along || freedom_[i] == Freedom::moving) {
+      const double normal_impulse = constraint_impulse(i, s).dot(normal_[i]);
       // A contact whose wall pulls lets go.
-      if (constraint_impulse(i, s).dot(normal_[i]) < 0.0) {
+      if (normal_impulse < 0.0) {
         freedom_[i] = Freedom::free;
         contact_wall_[i] = mover_of_[i] = kNone;
+        friction_weight_[i] = 0.0;
         changed = true;
+        continue;
       }
+      // One that pushes holds by friction from the next solve on (the first needs its push),
+      // weighted by its slip at the step's start, then by that of the last solve.
+      const double slip = friction_weight_[i] == 0.0
+                              ? start_slip_[i]
+                              : this->slip(i, v_[i], wall_velocity(i, mover_v_)).norm();
+      const double weight = b.friction * normal_impulse / std::max(slip, b.creep_speed);
+      if (std::abs(weight - friction_weight_[i]) > kFrictionChange * weight) changed = true;
+      friction_weight_[i] = weight;
       continue;
     }
     if (freedom_[i] != Freedom::free) continue;

@@ -45,7 +45,25 @@
 // Contacts with walls constrain the solve (Baraff & Witkin 1998's filtered conjugate gradients): a
 // particle at a wall keeps only its velocity along it, and the contact set is settled over a few
 // solves: contacts that pull let go, particles that would end the step inside a wall land on it.
-// What a wall gave each particle over the step is its row of A v' - rhs, along the normal.
+// What a wall gave each particle over the step is its row of A v' - rhs, A the elastic system
+// without the friction: its push along the normal, its friction along the wall (and the
+// solve's residual there, so that a moving wall takes exactly what the particle got).
+//
+// Friction is a regularised Coulomb law in the same solve: a contact with normal impulse N and
+// slip s (its velocity along the wall relative to the wall's) adds the energy c/2 |P (v' -
+// u')|^2, c = mu N / max(|s|, creep speed), P the projection on the wall's plane and u' the
+// wall's velocity: an implicit drag towards the wall's motion, whose impulse c |s'| is mu N
+// while it slides and less once it sticks. N and s are lagged, as Li et al. (2020, "Incremental
+// Potential Contact") lag their normal forces: the first solve of a step runs without friction
+// (it gives N), the next with s from the step's start, each later one with N and s of the solve
+// before, until no weight changes by more than kFrictionChange (a fixed point: c |s'| = mu N).
+// Keeping s from the start instead slowed a cube sliding down a 30 degree slope at mu = 0.5 by
+// a third too much (its slip grows over the step). The drag keeps A symmetric positive
+// definite and only damps: a contact that should stick creeps at less than the creep speed.
+// Coulomb's law applied after the solve (Bridson et al. 2002), and holding sticking contacts
+// fixed in the solve, were tried before and dropped: each switch between sticking and sliding
+// set off particle-scale vibrations, and a cube on a 30 degree slope held less at mu = 0.8 than
+// at 0.4.
 //
 // A moving wall belongs to a rigid body (a link: a Mover), which takes part in the solve as a
 // free body with its mass and inertia: the particles at it move with it along its normal, and
@@ -92,6 +110,8 @@ class ElasticSolids {
     double tolerance = 1e-6;    // relative residual of the solve
     double grid_damping = 0.0;  // damping ratio of the fastest lattice vibration (kGridDamping)
     double step_dissipation = 0.0;  // kStepDissipation; 0: the trapezoidal rule
+    double friction = 0.0;          // Coulomb's coefficient against walls
+    double creep_speed = 1e-3;      // m/s, kCreepSpeed
 
     double mu() const { return young_modulus / (2.0 * (1.0 + poisson_ratio)); }
     double lambda() const {
@@ -176,9 +196,9 @@ class ElasticSolids {
   // The impulse each held particle passed on to what holds it over the last step (N s; zero for
   // free ones): what the solid's elastic forces and the fluid put on it.
   std::span<const Vec3> held_impulse() const { return held_impulse_; }
-  // What the walls gave the particles over the last step (N s, along each wall's normal): the
-  // stop of those that met a wall at the step's start (an inelastic impact), and the push of
-  // those in contact at its end. A moving wall takes the opposite.
+  // What the walls gave the particles over the last step (N s): the stop of those that met a
+  // wall at the step's start (an inelastic impact, along the normal), and the push and the
+  // friction of those in contact at its end. A moving wall takes the opposite.
   struct WallImpulse {
     std::uint32_t particle, wall;  // wall: WallTouch::wall
     Vec3 impulse;
@@ -213,9 +233,11 @@ class ElasticSolids {
   // radius of a wall; these stop moving into it (an inelastic impact).
   void start_contacts(const Body &b, const Walls &walls, const Scheme &s);
   // Changes the contact set after a solve: contacts that pull on their wall let go, free
-  // particles that would end the step closer than a radius to a wall land on it. Whether any
-  // changed.
+  // particles that would end the step closer than a radius to a wall land on it, and the
+  // friction weights of the others follow the solve. Whether any contact or weight changed (a
+  // weight by more than kFrictionChange of it).
   bool update_contacts(const Body &b, const Scheme &s, const Walls &walls);
+  static constexpr double kFrictionChange = 0.1;
   Stats conjugate_gradients(const Body &b, const Scheme &s);
   // The velocity of mover m's body at x, moving at w (velocity, angular velocity).
   using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -245,6 +267,15 @@ class ElasticSolids {
              const Scheme &s);
   // The right-hand side with the gaps of the particles at movers (rhs_base_ without).
   void add_gaps(const Body &b, const Scheme &s);
+  // The velocity of contact i's wall at the particle for mover velocities w (zero for a
+  // static wall), and the particle's slip on a wall moving at `wall` when it moves at u: their
+  // difference along the wall.
+  Vec3 wall_velocity(std::size_t i, std::span<const Vec6> w) const;
+  Vec3 slip(std::size_t i, const Vec3 &u, const Vec3 &wall) const;
+  // The friction's rows of A for velocities (u, w), times `sign`, added to out and mover_out:
+  // c_i slip_i on each particle, the opposite on its mover.
+  void add_friction(const Body &b, std::span<const Vec3> u, std::span<const Vec6> w, double sign,
+                    std::span<Vec3> out, std::span<Vec6> mover_out) const;
   // What a particle's velocity may do in the solve: anything, only move along a wall (normal_),
   // move along a mover's wall and with it along the normal, nothing (held).
   enum class Freedom : std::uint8_t { free, along, moving, none };
@@ -270,6 +301,8 @@ class ElasticSolids {
   std::vector<std::uint32_t> contact_wall_;  // of the contacts in the solve
   std::vector<std::uint32_t> mover_of_;      // ... their movers (kNone for static walls)
   std::vector<double> gap_;                  // m, see touch()
+  std::vector<double> start_slip_;           // m/s, |s0| of the contacts
+  std::vector<double> friction_weight_;      // kg, c of the contacts (0: none yet)
   std::vector<Vec3> rhs_base_;
   std::vector<WallImpulse> wall_impulses_;
   // The movers of a step, their velocities in the solve (the unknowns beside the particles')

@@ -45,8 +45,19 @@ inline constexpr Parameter kSolidTolerance{
     {0, 1, true, true},
     "Relative residual at which the implicit elastic solve (conjugate gradients) stops."};
 
+inline constexpr Parameter kSolidFriction{
+    "friction", "", 0, kNonNegative,
+    "Coulomb friction coefficient mu of the solid against the static walls and the links: the "
+    "tangential impulse at a contact is at most mu times the normal one. 0: frictionless (the "
+    "contact Hertz's theory assumes)."};
+inline constexpr Parameter kCreepSpeed{
+    "creep_speed", "m/s", 1e-3, kPositive,
+    "Slip speed below which the friction is proportional to the slip instead of mu times the "
+    "normal force (a regularised Coulomb law): a contact that should stick creeps at less than "
+    "this."};
+
 inline constexpr Parameter kSolidParameters[] = {
-    kSolidDensity, kYoungModulus,    kPoissonRatio,        kSolidDamping,
-    kGridDamping,  kStepDissipation, kZeroEnergyStiffness, kSolidTolerance};
+    kSolidDensity,    kYoungModulus,        kPoissonRatio,   kSolidDamping,  kGridDamping,
+    kStepDissipation, kZeroEnergyStiffness, kSolidTolerance, kSolidFriction, kCreepSpeed};
 
 }  // namespace hydrolink::sph
