@@ -107,15 +107,21 @@ sph::ElasticSolids::Walls WallContact::walls() const {
 
 std::vector<sph::ElasticSolids::Mover> WallContact::movers(
     const std::vector<scene::Link> &links, const Vec3 &gravity,
-    const std::vector<rigid::Wrench> &wrenches, double dt) const {
+    const std::vector<rigid::Wrench> &wrenches, const std::vector<rigid::Wrench> &joints,
+    double dt) const {
   std::vector<sph::ElasticSolids::Mover> out(links_.size());
   for (std::size_t l = 0; l < links_.size(); ++l) {
     const rigid::LinkState &state = links_[l];
     const Eigen::Matrix3d axes = state.pose.linear();
+    rigid::Wrench other = wrenches[l];
+    if (!joints.empty()) {
+      other.force += joints[l].force;
+      other.torque += joints[l].torque;
+    }
     out[l] = {links[l].mass,          axes * links[l].inertia * axes.transpose(),
               state.center_of_mass,   state.linear_velocity,
-              state.angular_velocity, dt * (links[l].mass * gravity + wrenches[l].force),
-              dt * wrenches[l].torque};
+              state.angular_velocity, dt * (links[l].mass * gravity + other.force),
+              dt * other.torque};
   }
   return out;
 }

@@ -40,10 +40,11 @@ class WallContact {
   void move(const std::vector<rigid::LinkState> &links);
   // The links as the solids' step takes them (sph::ElasticSolids::Mover, one per link): with
   // the masses and inertias of `links` (as the rigid engine has them), where move() put them,
-  // under their weight and `wrenches` (one per link) over dt.
+  // under their weight, `wrenches` and `joints` (one per link each, or none) over dt.
   std::vector<sph::ElasticSolids::Mover> movers(const std::vector<scene::Link> &links,
                                                 const Vec3 &gravity,
                                                 const std::vector<rigid::Wrench> &wrenches,
+                                                const std::vector<rigid::Wrench> &joints,
                                                 double dt) const;
   // Adds to `wrenches` (one per link) the opposite of what the links' collisions gave the
   // solids' particles over their last step of dt, about each link's centre of mass.

@@ -34,6 +34,24 @@ void advance_rigid(const RigidSide &side, double dt, Exchange &state) {
   state.rigid_seconds += seconds(start, Clock::now());
 }
 
+std::vector<rigid::Wrench> joint_wrenches(const std::vector<scene::Link> &links,
+                                          const Vec3 &gravity, double dt, const Exchange &state,
+                                          const std::vector<rigid::LinkState> &after) {
+  std::vector<rigid::Wrench> out(links.size());
+  const auto angular_momentum = [&](std::size_t l, const rigid::LinkState &s) {
+    const Eigen::Matrix3d axes = s.pose.linear();
+    return Vec3(axes * links[l].inertia * axes.transpose() * s.angular_velocity);
+  };
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const rigid::LinkState &a = state.links[l], &b = after[l];
+    out[l].force = links[l].mass * (b.linear_velocity - a.linear_velocity) / dt -
+                   links[l].mass * gravity - state.wrenches[l].force;
+    out[l].torque =
+        (angular_momentum(l, b) - angular_momentum(l, a)) / dt - state.wrenches[l].torque;
+  }
+  return out;
+}
+
 rigid::Wrench wrench_of(const sph::BoundaryImpulse &impulse, const Vec3 &center_of_mass,
                         double dt) {
   // The angular impulse is about the world origin; about c it is L - c x J.

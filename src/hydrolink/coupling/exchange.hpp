@@ -20,6 +20,9 @@ namespace hydrolink::coupling {
 struct Exchange {
   std::vector<rigid::LinkState> links;  // at the start of the exchange
   std::vector<rigid::Wrench> wrenches;  // the fluid's and the carried solids', over the exchange
+  // What the joints and the controllers put on each link over the exchange, as
+  // joint_wrenches() measures it; only kept for worlds with solids (empty otherwise).
+  std::vector<rigid::Wrench> joint_wrenches;
   // Joint states and commands of the last rigid sub-step, one per scene joint.
   std::vector<rigid::JointState> joints;
   std::vector<control::JointCommand> commands;
@@ -48,6 +51,16 @@ const sph::StepStats &step_fluid(sph::Simulation &fluid, EmittersAndSinks &flow,
 // The rigid half of an exchange: dt in equal steps no longer than the rigid world's own, each
 // re-applying state.wrenches and the controllers' fresh efforts.
 void advance_rigid(const RigidSide &side, double dt, Exchange &state);
+
+// What the joints and the controllers put on each link (one per link, `links` as the rigid
+// engine has them) over the exchange of dt that took it from state.links to `after`: its
+// momentum's change less its weight's impulse and state.wrenches'. The solids' step takes it
+// as part of what else acts on a link over the next step (boundary/solid_contact.hpp), a lagged
+// estimate of its joints' reaction: a link held by a joint does not yield to the solids as a
+// free body would.
+std::vector<rigid::Wrench> joint_wrenches(const std::vector<scene::Link> &links,
+                                          const Vec3 &gravity, double dt, const Exchange &state,
+                                          const std::vector<rigid::LinkState> &after);
 
 // Force and torque about the centre of mass that a constant wrench needs to deliver `impulse`
 // over dt.

@@ -442,6 +442,12 @@ const sph::StepStats &World::step(double max_dt) {
       coupling::step_fluid(fluid, flow, boundary, side, exchange, max_dt, limit);
   if (!solids.empty()) step_solids(stats.dt);
   if (rigid) coupling::advance_rigid(side, stats.dt, exchange);
+  if (!solids.empty() && rigid) {
+    std::vector<rigid::LinkState> after;
+    rigid->read_links(after);
+    exchange.joint_wrenches =
+        coupling::joint_wrenches(loaded_links(), config.gravity, stats.dt, exchange, after);
+  }
   return stats;
 }
 
@@ -453,12 +459,11 @@ void World::step_solids(double dt) {
   fluid_impulse.assign(solids.size(), Vec3::Zero());
   for (std::size_t i = 0; i < order.size(); ++i) fluid_impulse[order[i]] = on_boundary[i];
   carriage.place(exchange.links, solids);
-  // The links as the rigid engine has them (with the particles they carry), under their weight
-  // and the fluid's wrench.
-  const std::vector<scene::Link> &links =
-      carriage.loaded_links().empty() ? config.links : carriage.loaded_links();
+  // The links as the rigid engine has them (with the particles they carry), under their weight,
+  // the fluid's wrench and what their joints did over the last step.
   solids.step(dt, config.gravity, fluid_impulse, solid_walls.walls(),
-              solid_walls.movers(links, config.gravity, exchange.wrenches, dt));
+              solid_walls.movers(loaded_links(), config.gravity, exchange.wrenches,
+                                 exchange.joint_wrenches, dt));
   carriage.add_reactions(solids, exchange.links, dt, exchange.wrenches);
   solid_walls.add_reactions(solids, dt, exchange.wrenches);
   solid_seconds += seconds_since(start);

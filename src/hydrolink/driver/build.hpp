@@ -46,6 +46,10 @@ struct World {
   // links that carry them).
   double solids_time_step(double max_dt) const;
   void step_solids(double dt);
+  // The links as the rigid engine has them: with the solid particles they carry.
+  const std::vector<scene::Link> &loaded_links() const {
+    return carriage.loaded_links().empty() ? config.links : carriage.loaded_links();
+  }
 };
 
 // Boundary particles are this many fluid particle diameters apart.

@@ -28,7 +28,7 @@ struct Section {
   std::uint32_t version;
 };
 constexpr Section kClock{"CLCK", 2}, kParticles{"PART", 2}, kStages{"STGE", 1}, kFlow{"FLOW", 2},
-    kWalls{"WALL", 1}, kRigid{"RIGD", 2}, kSolids{"SOLD", 1}, kRunPosition{"RUNP", 1};
+    kWalls{"WALL", 1}, kRigid{"RIGD", 3}, kSolids{"SOLD", 1}, kRunPosition{"RUNP", 1};
 
 std::string read_file(const std::filesystem::path &file) {
   std::ifstream in(file, std::ios::binary);
@@ -128,8 +128,8 @@ void check_rigid(const Reader &r, const World &world, const std::vector<double> 
   const std::size_t links = world.rigid ? world.config.links.size() : 0;
   const std::size_t joints = world.rigid ? world.config.joints.size() : 0;
   // Empty before the first exchange.
-  if (!e.wrenches.empty() && e.wrenches.size() != links)
-    r.fail("the last exchange has another number of links");
+  for (std::size_t n : {e.wrenches.size(), e.joint_wrenches.size()})
+    if (n != 0 && n != links) r.fail("the last exchange has another number of links");
   for (std::size_t n : {e.joints.size(), e.commands.size(), e.efforts.size()})
     if (n != 0 && n != joints) r.fail("the last exchange has another number of joints");
   const auto in_range = [](const double *x, std::size_t n) {
@@ -145,8 +145,8 @@ void check_rigid(const Reader &r, const World &world, const std::vector<double> 
   // A joint command's setpoint is NaN where the controller aims at none.
   std::vector<double> efforts;
   for (const control::JointCommand &c : e.commands) efforts.push_back(c.effort);
-  if (!all_in_range(e.wrenches) || !all_in_range(e.joints) || !all_in_range(efforts) ||
-      !all_in_range(e.efforts))
+  if (!all_in_range(e.wrenches) || !all_in_range(e.joint_wrenches) || !all_in_range(e.joints) ||
+      !all_in_range(efforts) || !all_in_range(e.efforts))
     r.fail("a number of the last exchange is out of range");
 }
 
@@ -184,7 +184,8 @@ std::string checkpoint_bytes(const World &world, const RunPosition &position) {
   // The last exchange but its link states, which the next step reads afresh (and whose
   // Eigen::Isometry3d is padded differently with and without -march=native).
   const coupling::Exchange &e = world.exchange;
-  w.put(e.wrenches), w.put(e.joints), w.put(e.commands), w.put(e.efforts);
+  w.put(e.wrenches), w.put(e.joint_wrenches), w.put(e.joints), w.put(e.commands);
+  w.put(e.efforts);
   w.begin(kSolids);
   w.put(std::vector<Vec3>(world.solids.x().begin(), world.solids.x().end()));
   w.put(std::vector<Vec3>(world.solids.v().begin(), world.solids.v().end()));
@@ -270,8 +271,8 @@ RunPosition restore_checkpoint(std::string bytes, const std::string &name, World
   coupling::Exchange exchange;
   r.begin(kRigid);
   r.get(rigid_state);
-  r.get(exchange.wrenches), r.get(exchange.joints), r.get(exchange.commands);
-  r.get(exchange.efforts);
+  r.get(exchange.wrenches), r.get(exchange.joint_wrenches), r.get(exchange.joints);
+  r.get(exchange.commands), r.get(exchange.efforts);
   std::vector<Vec3> solid_x, solid_v;
   r.begin(kSolids);
   r.get(solid_x), r.get(solid_v);
