@@ -16,7 +16,7 @@ shift || true
 moments=(dam_break_box:0.8 dam_break:0.6 floating_box:1.5 viscous_dam_break:1.5
          amphibot_forward:3 amphibot_turn:4 amphibot_reverse:3 honey_pour:1.5 pour_cup:2
          printing:5 droplets:0.8 amphibot_beach:11 soft_cube:1
-         elastic_gate:0.12)
+         elastic_gate:0.12 soft_grasp:0.9)
 if (($# > 0)); then
   chosen=()
   for world in "$@"; do

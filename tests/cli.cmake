@@ -91,6 +91,9 @@ _cli_test(cli.info_amphibot_soft_fin 0 stdout "solid 'fin': 42 particles .6 held
           -- ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/amphibot_soft_fin.sdf)
 _cli_test(cli.info_elastic_gate 0 stdout "solid 'gate': 2272 particles .224 held." "fluid particles +71680"
           -- ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/elastic_gate.sdf)
+_cli_test(cli.info_soft_grasp 0 stdout "solid 'ball': 552 particles .0 held.*friction 0.8, creep speed 0.001 m/s"
+          "gripper::right: prismatic, parent 'palm'"
+          -- ${_cli_bin} info ${PROJECT_SOURCE_DIR}/worlds/soft_grasp.sdf)
 # A run publishing live topics finishes like any other (the topics: test_transport).
 _cli_test(cli.run_publishing 0 stderr "" --
           ${_cli_bin} run ${PROJECT_SOURCE_DIR}/worlds/floating_box.sdf --until 0.1 --publish 50
