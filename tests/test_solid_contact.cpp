@@ -15,6 +15,7 @@ namespace hydrolink {
 namespace {
 
 constexpr double kG = 9.81, kSide = 0.04, kRadius = 0.0025;
+constexpr double kSlope = std::numbers::pi / 6;  // 30 degrees
 
 // A floor (the top of a box at z = 0) and a rubber cube of side 4 cm whose bottom starts
 // `height` above it, under gravity tilted by `slope` (rad) towards +x, with Coulomb's
@@ -79,12 +80,16 @@ TEST(SolidContact, DroppedCubeRestsOnTheFloor) {
   EXPECT_LT(m.velocity.norm(), 0.044);
 }
 
-// Resting on a frictionless slope of 30 degrees: its acceleration along the slope between
-// 0.1 s and 0.3 s is g sin 30 within 2 %, and it stays on it, its lowest particles a radius
-// above it within a tenth of a radius.
-TEST(SolidContact, CubeOnASlopeSlides) {
-  const double slope = std::numbers::pi / 6;
-  auto world = build(cube_on_floor(0.0, slope), "cube_on_slope");
+// The cube resting on a slope of 30 degrees with friction mu, over 0.3 s: its acceleration along
+// the slope between 0.1 s and 0.3 s, how far it moved, and its lowest particle's height at the
+// end.
+struct Slide {
+  double acceleration, moved, lowest;
+};
+
+Slide slide(double mu) {
+  auto world = build(cube_on_floor(0.0, kSlope, mu), "cube_on_slope");
+  const double x0 = motion(world->solids).centre.x();
   double t1 = -1.0, v1 = 0.0;
   testing::run_in_memory(*world, 0.3, [&](const driver::World &w, const sph::StepStats &) {
     if (t1 < 0.0 && w.fluid.time() >= 0.1) {
@@ -93,44 +98,38 @@ TEST(SolidContact, CubeOnASlopeSlides) {
     }
   });
   const Motion m = motion(world->solids);
-  const double a = (m.velocity.x() - v1) / (world->fluid.time() - t1);
+  return {(m.velocity.x() - v1) / (world->fluid.time() - t1), m.centre.x() - x0, m.lowest};
+}
+
+// Frictionless: it slides at g sin 30 within 2 %, and stays on the slope, its lowest particles
+// a radius above it within a tenth of a radius.
+TEST(SolidContact, CubeOnASlopeSlides) {
+  const Slide s = slide(0.0);
   std::printf(
       "  acceleration along the slope %.4f m/s^2, g sin 30 %.4f m/s^2; lowest particle "
       "%.3f mm up\n",
-      a, kG * std::sin(slope), 1e3 * m.lowest);
-  EXPECT_NEAR(a, kG * std::sin(slope), 0.02 * kG * std::sin(slope));
-  EXPECT_NEAR(m.lowest, kRadius, 0.1 * kRadius);
+      s.acceleration, kG * std::sin(kSlope), 1e3 * s.lowest);
+  EXPECT_NEAR(s.acceleration, kG * std::sin(kSlope), 0.02 * kG * std::sin(kSlope));
+  EXPECT_NEAR(s.lowest, kRadius, 0.1 * kRadius);
 }
 
-// With friction mu on the same slope: at mu = 0.3 and 0.5 it slides at g (sin 30 - mu cos 30)
-// within 5 % between 0.1 s and 0.3 s; at mu = 0.8, above tan 30 = 0.577, it holds, its centre
-// moving less than a tenth of a radius down the slope in 0.3 s (the creep speed, 1 mm/s, times
-// tan 30 / mu and 0.3 s is 0.22 mm).
+// With friction mu: at mu = 0.3 and 0.5 it slides at g (sin 30 - mu cos 30) within 5 %; at mu =
+// 0.8, above tan 30 = 0.577, it holds, its centre moving less than a tenth of a radius down the
+// slope in 0.3 s (the creep speed, 1 mm/s, times tan 30 / mu and 0.3 s is 0.22 mm).
 TEST(SolidContact, FrictionSlowsOrHoldsTheCubeOnASlope) {
-  const double slope = std::numbers::pi / 6;
   for (const double mu : {0.3, 0.5, 0.8}) {
-    auto world = build(cube_on_floor(0.0, slope, mu), "cube_on_rough_slope");
-    const double x0 = motion(world->solids).centre.x();
-    double t1 = -1.0, v1 = 0.0;
-    testing::run_in_memory(*world, 0.3, [&](const driver::World &w, const sph::StepStats &) {
-      if (t1 < 0.0 && w.fluid.time() >= 0.1) {
-        t1 = w.fluid.time();
-        v1 = motion(w.solids).velocity.x();
-      }
-    });
-    const Motion m = motion(world->solids);
-    const double a = (m.velocity.x() - v1) / (world->fluid.time() - t1);
-    const double expected = std::max(0.0, kG * (std::sin(slope) - mu * std::cos(slope)));
+    const Slide s = slide(mu);
+    const double expected = std::max(0.0, kG * (std::sin(kSlope) - mu * std::cos(kSlope)));
     std::printf(
         "  mu %.1f: acceleration along the slope %.4f m/s^2, Coulomb %.4f m/s^2; moved %.4f mm "
         "in 0.3 s; lowest particle %.3f mm up\n",
-        mu, a, expected, 1e3 * (m.centre.x() - x0), 1e3 * m.lowest);
+        mu, s.acceleration, expected, 1e3 * s.moved, 1e3 * s.lowest);
     if (expected > 0.0) {
-      EXPECT_NEAR(a, expected, 0.05 * expected);
+      EXPECT_NEAR(s.acceleration, expected, 0.05 * expected);
     } else {
-      EXPECT_LT(std::abs(m.centre.x() - x0), 0.1 * kRadius);
+      EXPECT_LT(std::abs(s.moved), 0.1 * kRadius);
     }
-    EXPECT_NEAR(m.lowest, kRadius, 0.1 * kRadius);
+    EXPECT_NEAR(s.lowest, kRadius, 0.1 * kRadius);
   }
 }
 
