@@ -19,15 +19,17 @@ constexpr double kSlope = std::numbers::pi / 6;  // 30 degrees
 
 // A floor (the top of a box at z = 0) and a rubber cube of side 4 cm whose bottom starts
 // `height` above it, under gravity tilted by `slope` (rad) towards +x, with Coulomb's
-// coefficient `friction` against the floor.
-std::string cube_on_floor(double height, double slope, double friction = 0.0) {
+// coefficient `friction` against the floor, whose collision gives `floor_mu` (SDF's <mu>) if
+// positive.
+std::string cube_on_floor(double height, double slope, double friction = 0.0,
+                          double floor_mu = 0.0) {
   return fmt::format(
       R"(<?xml version="1.0"?>
 <sdf version="1.9"><world name="cube_on_floor">
   <gravity>{0} 0 {1}</gravity>
   <model name="ground"><static>true</static><link name="link">
     <collision name="floor"><pose>0 0 -0.05 0 0 0</pose>
-      <geometry><box><size>1 1 0.1</size></box></geometry></collision></link></model>
+      <geometry><box><size>1 1 0.1</size></box></geometry>{6}</collision></link></model>
   <plugin filename="hydrolink" name="hydrolink::Fluid">
     <particle_radius>{2}</particle_radius>
     <solid name="cube"><young_modulus>1e6</young_modulus><friction>{5}</friction>
@@ -35,7 +37,10 @@ std::string cube_on_floor(double height, double slope, double friction = 0.0) {
         <geometry><box><size>{4} {4} {4}</size></box></geometry></shape></solid>
   </plugin></world></sdf>
 )",
-      kG * std::sin(slope), -kG * std::cos(slope), kRadius, height + kSide / 2, kSide, friction);
+      kG * std::sin(slope), -kG * std::cos(slope), kRadius, height + kSide / 2, kSide, friction,
+      floor_mu > 0.0
+          ? fmt::format("<surface><friction><ode><mu>{}</mu></ode></friction></surface>", floor_mu)
+          : "");
 }
 
 struct Motion {
@@ -87,8 +92,8 @@ struct Slide {
   double acceleration, moved, lowest;
 };
 
-Slide slide(double mu) {
-  auto world = build(cube_on_floor(0.0, kSlope, mu), "cube_on_slope");
+Slide slide(double mu, double floor_mu = 0.0) {
+  auto world = build(cube_on_floor(0.0, kSlope, mu, floor_mu), "cube_on_slope");
   const double x0 = motion(world->solids).centre.x();
   double t1 = -1.0, v1 = 0.0;
   testing::run_in_memory(*world, 0.3, [&](const driver::World &w, const sph::StepStats &) {
@@ -115,15 +120,21 @@ TEST(SolidContact, CubeOnASlopeSlides) {
 
 // With friction mu: at mu = 0.3 and 0.5 it slides at g (sin 30 - mu cos 30) within 5 %; at mu =
 // 0.8, above tan 30 = 0.577, it holds, its centre moving less than a tenth of a radius down the
-// slope in 0.3 s (the creep speed, 1 mm/s, times tan 30 / mu and 0.3 s is 0.22 mm).
+// slope in 0.3 s (the creep speed, 1 mm/s, times tan 30 / mu and 0.3 s is 0.22 mm). A floor
+// whose collision says <mu>0.3</mu> makes the contact 0.3, the smaller, though the cube says 0.8.
 TEST(SolidContact, FrictionSlowsOrHoldsTheCubeOnASlope) {
-  for (const double mu : {0.3, 0.5, 0.8}) {
-    const Slide s = slide(mu);
+  struct Case {
+    double solid, floor;  // floor 0: its <surface> not given
+  };
+  for (const Case c : {Case{0.3, 0.0}, Case{0.5, 0.0}, Case{0.8, 0.0}, Case{0.8, 0.3}}) {
+    const double mu = c.floor > 0.0 ? std::min(c.solid, c.floor) : c.solid;
+    const Slide s = slide(c.solid, c.floor);
     const double expected = std::max(0.0, kG * (std::sin(kSlope) - mu * std::cos(kSlope)));
     std::printf(
-        "  mu %.1f: acceleration along the slope %.4f m/s^2, Coulomb %.4f m/s^2; moved %.4f mm "
-        "in 0.3 s; lowest particle %.3f mm up\n",
-        mu, s.acceleration, expected, 1e3 * s.moved, 1e3 * s.lowest);
+        "  mu %.1f (the solid's %.1f, the floor's %.1f): acceleration along the slope %.4f "
+        "m/s^2, Coulomb %.4f m/s^2; moved %.4f mm in 0.3 s; lowest particle %.3f mm up\n",
+        mu, c.solid, c.floor > 0.0 ? c.floor : 1.0, s.acceleration, expected, 1e3 * s.moved,
+        1e3 * s.lowest);
     if (expected > 0.0) {
       EXPECT_NEAR(s.acceleration, expected, 0.05 * expected);
     } else {

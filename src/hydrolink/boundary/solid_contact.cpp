@@ -7,7 +7,7 @@ namespace hydrolink::boundary {
 WallContact::WallContact(const std::vector<scene::Collision> &walls, double particle_radius)
     : radius_(particle_radius) {
   for (const scene::Collision &c : walls)
-    walls_.push_back({ShapeDistance(c.shape), c.pose.inverse()});
+    walls_.push_back({ShapeDistance(c.shape), c.pose.inverse(), c.surface.mu});
 }
 
 WallContact::WallContact(const std::vector<scene::Collision> &walls,
@@ -20,7 +20,8 @@ WallContact::WallContact(const std::vector<scene::Collision> &walls,
     links_[l].pose = links[l].pose;
     links_[l].center_of_mass = links[l].pose * links[l].center_of_mass;
     for (const scene::Collision &c : links[l].collisions)
-      walls_.push_back({ShapeDistance(c.shape), (links[l].pose * c.pose).inverse(), l, c.pose});
+      walls_.push_back(
+          {ShapeDistance(c.shape), (links[l].pose * c.pose).inverse(), c.surface.mu, l, c.pose});
   }
 }
 
@@ -60,7 +61,7 @@ std::optional<sph::ElasticSolids::WallTouch> WallContact::nearest(const Vec3 &x,
       const rigid::LinkState &l = links_[w.link];
       velocity = l.linear_velocity + l.angular_velocity.cross(x - phi * normal - l.center_of_mass);
     }
-    best = sph::ElasticSolids::WallTouch{phi, normal, velocity, k, w.link};
+    best = sph::ElasticSolids::WallTouch{phi, normal, velocity, k, w.link, w.friction};
   }
   return best;
 }

@@ -7,8 +7,10 @@
 // (sph::ElasticSolids::Walls): this tells it the nearest wall, its outward normal and its
 // velocity there. Static walls take the contacts' impulses without moving; a link takes them as
 // a wrench, constant over the exchange as the fluid's (Newton's third law). A solid does not
-// touch the links that carry it. Friction (a solid's <friction>) acts in the solids' solve
-// (sph/elastic/elastic_solids.hpp), against static walls and links alike.
+// touch the links that carry it. Friction acts in the solids' solve (sph/elastic/
+// elastic_solids.hpp), against static walls and links alike, with the smaller of the solid's
+// <friction> and the collision's <surface><friction><ode><mu> (1 unless given), as DART
+// combines two surfaces' coefficients.
 #pragma once
 
 #include "hydrolink/boundary/sampling.hpp"
@@ -77,6 +79,7 @@ class WallContact {
   struct Wall {
     ShapeDistance distance;
     scene::Pose to_local;  // from the world, now
+    double friction;       // the collision's <surface><friction><ode><mu>
     std::uint32_t link = kStatic;
     scene::Pose on_link = scene::Pose::Identity();  // the collision's pose in its link's frame
   };

@@ -89,6 +89,7 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
   gap_.assign(n, 0.0);
   start_slip_.assign(n, 0.0);
   friction_weight_.assign(n, 0.0);
+  contact_friction_.assign(n, 0.0);
   rhs_base_.assign(n, Vec3::Zero());
   expanded_.assign(n, Vec3::Zero());
   // A Jacobi preconditioner: the diagonal of the elastic Hessian's mu and zero-energy parts,
@@ -421,6 +422,7 @@ void ElasticSolids::touch(std::size_t i, const WallTouch &touch, double distance
   mover_of_[i] = touch.mover;
   freedom_[i] = touch.mover == kNone ? Freedom::along : Freedom::moving;
   friction_weight_[i] = 0.0;
+  contact_friction_[i] = std::min(bodies_[body_of_[i]].friction, touch.friction);
   const Vec3 wall = touch.mover == kNone
                         ? Vec3::Zero()
                         : mover_velocity(touch.mover, mover_start(touch.mover), x_[i]);
@@ -490,7 +492,7 @@ bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls 
       const double slip = friction_weight_[i] == 0.0
                               ? start_slip_[i]
                               : this->slip(i, v_[i], wall_velocity(i, mover_v_)).norm();
-      const double weight = b.friction * normal_impulse / std::max(slip, b.creep_speed);
+      const double weight = contact_friction_[i] * normal_impulse / std::max(slip, b.creep_speed);
       if (std::abs(weight - friction_weight_[i]) > kFrictionChange * weight) changed = true;
       friction_weight_[i] = weight;
       continue;

@@ -110,7 +110,7 @@ class ElasticSolids {
     double tolerance = 1e-6;    // relative residual of the solve
     double grid_damping = 0.0;  // damping ratio of the fastest lattice vibration (kGridDamping)
     double step_dissipation = 0.0;  // kStepDissipation; 0: the trapezoidal rule
-    double friction = 0.0;          // Coulomb's coefficient against walls
+    double friction = 0.0;          // Coulomb's coefficient against walls (see WallTouch)
     double creep_speed = 1e-3;      // m/s, kCreepSpeed
 
     double mu() const { return young_modulus / (2.0 * (1.0 + poisson_ratio)); }
@@ -149,6 +149,8 @@ class ElasticSolids {
     Vec3 velocity = Vec3::Zero();  // of the wall's surface there
     std::uint32_t wall = 0;        // which, for the caller
     std::uint32_t mover = kNone;   // the Mover it belongs to, or kNone (static)
+    // Its Coulomb coefficient; a contact takes the smaller of this and its body's friction.
+    double friction = std::numeric_limits<double>::infinity();
   };
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   // A rigid body that walls belong to, at the step's start (world axes).
@@ -303,6 +305,7 @@ class ElasticSolids {
   std::vector<double> gap_;                  // m, see touch()
   std::vector<double> start_slip_;           // m/s, |s0| of the contacts
   std::vector<double> friction_weight_;      // kg, c of the contacts (0: none yet)
+  std::vector<double> contact_friction_;     // mu of the contacts
   std::vector<Vec3> rhs_base_;
   std::vector<WallImpulse> wall_impulses_;
   // The movers of a step, their velocities in the solve (the unknowns beside the particles')
