@@ -106,6 +106,7 @@ add_library(hydrolink_core STATIC
   src/hydrolink/sph/simulation.cpp
   src/hydrolink/sph/elastic/reference.cpp
   src/hydrolink/sph/elastic/elastic_solids.cpp
+  src/hydrolink/sph/elastic/solid_pairs.cpp
   src/hydrolink/driver/build.cpp
   src/hydrolink/driver/run.cpp
   src/hydrolink/driver/session.cpp

@@ -1,5 +1,6 @@
 #include "hydrolink/sph/elastic/elastic_solids.hpp"
 
+#include "hydrolink/sph/elastic/solid_pairs.hpp"
 #include "hydrolink/sph/parallel.hpp"
 
 #include <Eigen/Cholesky>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace hydrolink::sph {
 namespace {
@@ -80,12 +82,13 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
   for (auto *a : {&deformation_, &rotation_, &sensitivity_, &stress_})
     a->assign(n, Mat3::Identity());
   for (auto *a : {&force_, &previous_, &rhs_, &residual_, &direction_, &product_, &preconditioned_,
-                  &normal_, &held_velocity_, &held_impulse_})
+                  &normal_, &held_velocity_, &held_impulse_, &contact_impulse_, &surface_normal_})
     a->assign(n, Vec3::Zero());
   compression_.assign(n, 0.0);
   freedom_.assign(n, Freedom::free);
   contact_wall_.assign(n, kNone);
   mover_of_.assign(n, kNone);
+  follow_offset_.assign(n, 0.0);
   gap_.assign(n, 0.0);
   start_slip_.assign(n, 0.0);
   friction_weight_.assign(n, 0.0);
@@ -198,6 +201,7 @@ Vec3 ElasticSolids::filter(std::size_t i, const Vec3 &y) const {
       return y;
     case Freedom::along:
     case Freedom::moving:
+    case Freedom::following:
       return y - normal_[i].dot(y) * normal_[i];
     case Freedom::none:
       break;
@@ -273,35 +277,57 @@ void ElasticSolids::full_product(const Body &b, const Scheme &s, std::span<const
 
 // A v' = rhs on the particles' free directions and the velocities of the movers they touch
 // (Baraff & Witkin 1998's filtered conjugate gradients: the residual and every direction are
-// filtered, so v' keeps the filtered components v_ starts with, and a particle at a mover moves
-// with it along the normal). A u = M (1 + c dt) u + (theta^2 dt^2 + beta dt) K u for the
-// particles; a mover's rows are its own inertia plus what its contacts' rows do to it, and its
-// right-hand side its momentum at the start and what else acts on it over the step.
-ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Scheme &s) {
-  const std::size_t first = b.first, n = b.count, movers = movers_.size();
+// filtered, so v' keeps the filtered components v_ starts with, a particle at a mover moves
+// with it along the normal and a follower with its leader). A u = M (1 + c dt) u + (theta^2
+// dt^2 + beta dt) K u for the particles; a mover's rows are its own inertia plus what its
+// contacts' rows do to it, and its right-hand side its momentum at the start and what else acts
+// on it over the step; a leader's rows take in its followers' along their normals.
+ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Group &g) {
+  const std::size_t movers = movers_.size();
+  std::size_t n = 0;
+  for (const std::uint32_t k : g.bodies) n += bodies_[k].count;
   std::fill(active_.begin(), active_.end(), 0);
-  for (std::size_t i = first; i < first + n; ++i)
+  each(g, [&](std::size_t i) {
     if (freedom_[i] == Freedom::moving) active_[mover_of_[i]] = 1;
+  });
   const auto inertia = [&](std::size_t m, const Vec6 &w) {
     Vec6 out;
     out << movers_[m].mass * w.head<3>(), movers_[m].inertia * w.tail<3>();
     return out;
   };
-  // The full product A (u, w) into product_ (its elastic part there already), reduced onto the
-  // free directions and the movers.
-  const auto reduce = [&](std::span<const Vec3> u, std::span<const Vec6> w) {
-    for (std::size_t m = 0; m < movers; ++m) mover_product_[m] = inertia(m, w[m]);
-    add_to_movers(b, product_, mover_product_);
-    add_friction(b, u, w, 1.0, product_, mover_product_);
+  // What rows r of the particles (with mover rows mr) do to the unknowns: the followers' along
+  // their normals go to their leaders (in increasing index, so a chain passes them on), the
+  // contacts' at movers to the movers, then the filter; the friction's rows for velocities
+  // (u, w), times sign, are added.
+  const auto gather = [&](std::span<Vec3> r, std::span<Vec6> mr, std::span<const Vec3> u,
+                          std::span<const Vec6> w, double sign) {
+    each(g, [&](std::size_t i) {
+      if (freedom_[i] != Freedom::following) return;
+      const Vec3 along = normal_[i].dot(r[i]) * normal_[i];
+      for (std::size_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c)
+        r[candidates_[c]] += lead_weight_[c] * along;
+    });
+    for (const std::uint32_t k : g.bodies) {
+      add_to_movers(bodies_[k], r, mr);
+      add_friction(bodies_[k], u, w, sign, r, mr);
+    }
     for (std::size_t m = 0; m < movers; ++m)
-      if (!active_[m]) mover_product_[m].setZero();
-    for (std::size_t i = first; i < first + n; ++i) product_[i] = filter(i, product_[i]);
+      if (!active_[m]) mr[m].setZero();
+    each(g, [&](std::size_t i) { r[i] = filter(i, r[i]); });
+  };
+  const auto product = [&](std::span<const Vec3> u) {
+    for (const std::uint32_t k : g.bodies) full_product(bodies_[k], schemes_[k], u, product_);
   };
   const auto dot_all = [&](std::span<const Vec3> a, std::span<const Vec6> am,
                            std::span<const Vec3> c, std::span<const Vec6> cm) {
-    double sum = dot(a, c, first, n);
+    double sum = 0.0;
+    for (const std::uint32_t k : g.bodies) sum += dot(a, c, bodies_[k].first, bodies_[k].count);
     for (std::size_t m = 0; m < movers; ++m) sum += am[m].dot(cm[m]);
     return sum;
+  };
+  const auto diagonal = [&](std::size_t i) {
+    const Scheme &s = schemes_[body_of_[i]];
+    return mass_[i] * s.inertia + s.stiffness * diagonal_[i];
   };
   // Jacobi on the particles; on each mover, its 6 x 6 block: its own inertia and what its
   // contacts' diagonals add through their normals and lever arms (which far outweigh a light
@@ -312,29 +338,28 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
     block[m].topLeftCorner<3, 3>() = movers_[m].mass * Eigen::Matrix3d::Identity();
     block[m].bottomRightCorner<3, 3>() = movers_[m].inertia;
   }
-  for (std::size_t i = first; i < first + n; ++i) {
-    if (freedom_[i] != Freedom::moving) continue;
+  each(g, [&](std::size_t i) {
+    if (freedom_[i] != Freedom::moving) return;
     const std::uint32_t m = mover_of_[i];
     Vec6 j;
     j << normal_[i], (x_[i] - movers_[m].centre).cross(normal_[i]);
-    block[m] += (mass_[i] * s.inertia + s.stiffness * diagonal_[i]) * j * j.transpose();
+    block[m] += diagonal(i) * j * j.transpose();
     // The friction's: its slip moves with the body's velocity along the wall.
     const Eigen::Matrix3d along = Eigen::Matrix3d::Identity() - normal_[i] * normal_[i].transpose();
     Eigen::Matrix<double, 3, 6> slip;
     slip << along, -along * cross_matrix(x_[i] - movers_[m].centre);
     block[m] += friction_weight_[i] * slip.transpose() * slip;
-  }
+  });
   std::vector<Eigen::LDLT<Mat6>> blocks(block.begin(), block.end());
   const auto precondition = [&] {
-    for (std::size_t i = first; i < first + n; ++i)
-      preconditioned_[i] =
-          filter(i, residual_[i] /
-                        (mass_[i] * s.inertia + s.stiffness * diagonal_[i] + friction_weight_[i]));
+    each(g, [&](std::size_t i) {
+      preconditioned_[i] = filter(i, residual_[i] / (diagonal(i) + friction_weight_[i]));
+    });
     for (std::size_t m = 0; m < movers; ++m)
       mover_preconditioned_[m] = blocks[m].solve(mover_residual_[m]);
   };
-  full_product(b, s, v_, product_);
-  for (std::size_t i = first; i < first + n; ++i) residual_[i] = rhs_[i] - product_[i];
+  product(v_);
+  each(g, [&](std::size_t i) { residual_[i] = rhs_[i] - product_[i]; });
   for (std::size_t m = 0; m < movers; ++m) {
     const Mover &mover = movers_[m];
     Vec6 start;
@@ -342,15 +367,15 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
         mover.inertia * mover.angular_velocity + mover.angular_impulse;
     mover_residual_[m] = active_[m] ? Vec6(start - inertia(m, mover_v_[m])) : Vec6::Zero();
   }
-  add_to_movers(b, residual_, mover_residual_);
-  add_friction(b, v_, mover_v_, -1.0, residual_, mover_residual_);
-  for (std::size_t i = first; i < first + n; ++i) residual_[i] = filter(i, residual_[i]);
+  gather(residual_, mover_residual_, v_, mover_v_, -1.0);
   const double rhs_norm =
       std::sqrt(dot_all(residual_, mover_residual_, residual_, mover_residual_));
+  double tolerance = std::numeric_limits<double>::infinity();  // the group's tightest
+  for (const std::uint32_t k : g.bodies) tolerance = std::min(tolerance, bodies_[k].tolerance);
   Stats stats;
   const int max_iterations = static_cast<int>(std::max<std::size_t>(100, 3 * n));
   precondition();
-  std::copy_n(preconditioned_.begin() + first, n, direction_.begin() + first);
+  each(g, [&](std::size_t i) { direction_[i] = preconditioned_[i]; });
   mover_direction_ = mover_preconditioned_;
   double rz = dot_all(residual_, mover_residual_, preconditioned_, mover_preconditioned_);
   while (true) {
@@ -358,22 +383,25 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
         rhs_norm > 0.0
             ? std::sqrt(dot_all(residual_, mover_residual_, residual_, mover_residual_)) / rhs_norm
             : 0.0;
-    if (stats.residual <= b.tolerance || stats.iterations >= max_iterations) break;
-    // The direction with its movers' motion, for the particles at them.
-    for (std::size_t i = first; i < first + n; ++i) {
+    if (stats.residual <= tolerance || stats.iterations >= max_iterations) break;
+    // The direction with its movers' and leaders' motion, for the particles at them.
+    each_reverse(g, [&](std::size_t i) {
       expanded_[i] = direction_[i];
       if (freedom_[i] == Freedom::moving) {
         const std::uint32_t m = mover_of_[i];
         expanded_[i] += normal_[i].dot(mover_velocity(m, mover_direction_[m], x_[i])) * normal_[i];
+      } else if (freedom_[i] == Freedom::following) {
+        expanded_[i] += normal_[i].dot(leaders(i, expanded_)) * normal_[i];
       }
-    }
-    full_product(b, s, expanded_, product_);
-    reduce(expanded_, mover_direction_);
+    });
+    product(expanded_);
+    for (std::size_t m = 0; m < movers; ++m) mover_product_[m] = inertia(m, mover_direction_[m]);
+    gather(product_, mover_product_, expanded_, mover_direction_, 1.0);
     const double alpha = rz / dot_all(direction_, mover_direction_, product_, mover_product_);
-    for (std::size_t i = first; i < first + n; ++i) {
+    each(g, [&](std::size_t i) {
       v_[i] += alpha * expanded_[i];
       residual_[i] -= alpha * product_[i];
-    }
+    });
     for (std::size_t m = 0; m < movers; ++m) {
       mover_v_[m] += alpha * mover_direction_[m];
       mover_residual_[m] -= alpha * mover_product_[m];
@@ -381,8 +409,9 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Body &b, const Sch
     precondition();
     const double rz_next =
         dot_all(residual_, mover_residual_, preconditioned_, mover_preconditioned_);
-    for (std::size_t i = first; i < first + n; ++i)
+    each(g, [&](std::size_t i) {
       direction_[i] = preconditioned_[i] + (rz_next / rz) * direction_[i];
+    });
     for (std::size_t m = 0; m < movers; ++m)
       mover_direction_[m] = mover_preconditioned_[m] + (rz_next / rz) * mover_direction_[m];
     rz = rz_next;
@@ -400,18 +429,17 @@ void ElasticSolids::reactions(const Body &b, const Scheme &s, const Vec3 &gravit
   if (std::all_of(freedom_.begin() + b.first, freedom_.begin() + b.first + b.count,
                   [](Freedom f) { return f == Freedom::free; }))
     return;
-  forces(b, v_, false, product_);  // -K v'
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
     // Less what the holder gave a held particle, its own momentum change and weight (and the
     // mass damping, a drag on moving through space, which the holder does not feel) leave
-    // dt f + J.
+    // dt f + J and what its followers gave it.
     held_impulse_[i] = held_[i]
                            ? Vec3(mass_[i] * (s.inertia * v_[i] - previous_[i] - s.dt * gravity) -
-                                  constraint_impulse(i, s))
+                                  contact_impulse_[i])
                            : Vec3::Zero();
     if (freedom_[i] == Freedom::along || freedom_[i] == Freedom::moving)
       wall_impulses_.push_back(
-          {static_cast<std::uint32_t>(i), contact_wall_[i], constraint_impulse(i, s), x_[i]});
+          {static_cast<std::uint32_t>(i), contact_wall_[i], contact_impulse_[i], x_[i]});
   }
 }
 
@@ -474,11 +502,10 @@ void ElasticSolids::start_contacts(const Body &b, const Walls &walls, const Sche
 bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls &walls) {
   if (!walls) return false;
   const double radius = 0.5 * spacing_;
-  forces(b, v_, false, product_);  // -K v'
   bool changed = false;
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
     if (freedom_[i] == Freedom::along || freedom_[i] == Freedom::moving) {
-      const double normal_impulse = constraint_impulse(i, s).dot(normal_[i]);
+      const double normal_impulse = contact_impulse_[i].dot(normal_[i]);
       // A contact whose wall pulls lets go.
       if (normal_impulse < 0.0) {
         freedom_[i] = Freedom::free;
@@ -497,7 +524,8 @@ bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls 
       friction_weight_[i] = weight;
       continue;
     }
-    if (freedom_[i] != Freedom::free) continue;
+    // A follower that would end in a wall meets the wall instead (one constraint a particle).
+    if (freedom_[i] != Freedom::free && freedom_[i] != Freedom::following) continue;
     // Its distance at the step's end from the wall's surface there (a mover's comes nearer as
     // it moves in the solve so far; the step keeps that below a quarter radius).
     const Vec3 end = s.end(x_[i], previous_[i], v_[i]);
@@ -520,49 +548,238 @@ bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls 
   return changed;
 }
 
-ElasticSolids::Stats ElasticSolids::solve(const Body &b, double dt, const Vec3 &gravity,
+template <class F>
+void ElasticSolids::each(const Group &g, F &&f) const {
+  for (const std::uint32_t k : g.bodies)
+    for (std::size_t i = bodies_[k].first; i < bodies_[k].first + bodies_[k].count; ++i) f(i);
+}
+
+template <class F>
+void ElasticSolids::each_reverse(const Group &g, F &&f) const {
+  for (auto k = g.bodies.rbegin(); k != g.bodies.rend(); ++k)
+    for (std::size_t i = bodies_[*k].first + bodies_[*k].count; i-- > bodies_[*k].first;) f(i);
+}
+
+Vec3 ElasticSolids::surface_normal(std::size_t i) const {
+  // Its neighbours at rest lie inward: the weighted sum of their offsets, turned as the
+  // particle is, points out, by about 0.3 to 0.5 of the neighbourhood's weight at a face and
+  // nearly zero inside.
+  Vec3 in = Vec3::Zero();
+  double weight = 0.0;
+  for (const ReferencePair &q : reference_.of(i)) {
+    in += q.w * q.X;
+    weight += q.w * q.X.norm();
+  }
+  if (!(weight > 0.0)) return Vec3::Zero();
+  const Vec3 out = -polar(deformation_gradient(i, x_)).rotation * in / weight;
+  return out.norm() > 0.15 ? Vec3(out.normalized()) : Vec3::Zero();
+}
+
+Vec3 ElasticSolids::leaders(std::size_t i, std::span<const Vec3> y) const {
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c)
+    sum += lead_weight_[c] * y[candidates_[c]];
+  return sum;
+}
+
+std::vector<ElasticSolids::Group> ElasticSolids::find_pairs(double dt) {
+  // Closer than a spacing and half a spacing more, or as far as two may approach over the step;
+  // of one solid only beyond its reference neighbourhoods (a kernel support, two spacings) and
+  // a spacing more.
+  double speed = 0.0;
+  for (const Vec3 &v : v_) speed = std::max(speed, v.norm());
+  const auto near =
+      near_solid_pairs(x_, rest_, body_of_, 1.5 * spacing_ + 2.0 * speed * dt, 3.0 * spacing_);
+  candidate_first_.assign(size() + 1, 0);
+  candidates_.clear();
+  for (const auto &[i, j] : near) {
+    if (held_[i]) continue;  // a held particle follows nothing
+    ++candidate_first_[i + 1];
+    candidates_.push_back(j);
+  }
+  std::partial_sum(candidate_first_.begin(), candidate_first_.end(), candidate_first_.begin());
+  lead_weight_.assign(candidates_.size(), 0.0);
+  for (const auto &[i, j] : near) {
+    surface_normal_[i] = surface_normal(i);
+    surface_normal_[j] = surface_normal(j);
+  }
+  // Bodies joined by a pair are solved together: union-find, each set under its lowest body.
+  std::vector<std::uint32_t> root(bodies_.size());
+  std::iota(root.begin(), root.end(), 0u);
+  const auto find = [&](std::uint32_t b) {
+    while (root[b] != b) b = root[b] = root[root[b]];
+    return b;
+  };
+  for (const auto &[i, j] : near) {
+    const std::uint32_t a = find(body_of_[i]), c = find(body_of_[j]);
+    root[std::max(a, c)] = std::min(a, c);
+  }
+  std::vector<Group> out;
+  std::vector<std::size_t> group_of(bodies_.size());
+  for (std::uint32_t b = 0; b < bodies_.size(); ++b) {
+    if (find(b) == b) {
+      group_of[b] = out.size();
+      out.emplace_back();
+    }
+    out[group_of[find(b)]].bodies.push_back(b);
+  }
+  return out;
+}
+
+bool ElasticSolids::follow(std::size_t i, std::span<const Vec3> y, double reach) {
+  // The nearest candidate's solid is the one touched; its particles within kLeaderReach of y_i
+  // weighted by (1 - (d / kLeaderReach)^2)^3: the surface there, smooth as the particle slides.
+  const std::size_t first = candidate_first_[i], last = candidate_first_[i + 1];
+  std::size_t nearest = kNone;
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t c = first; c < last; ++c) {
+    const double d = (y[i] - y[candidates_[c]]).norm();
+    if (d < closest) {
+      closest = d;
+      nearest = candidates_[c];
+    }
+  }
+  if (nearest == kNone) return false;
+  const double support = kLeaderReach * spacing_;
+  double total = 0.0;
+  for (std::size_t c = first; c < last; ++c) {
+    const std::size_t k = candidates_[c];
+    const double q = (y[i] - y[k]).norm() / support;
+    lead_weight_[c] = body_of_[k] == body_of_[nearest] && q < 1.0 ? std::pow(1.0 - q * q, 3) : 0.0;
+    total += lead_weight_[c];
+  }
+  if (!(total > 0.0)) return false;
+  for (std::size_t c = first; c < last; ++c) lead_weight_[c] /= total;
+  // The normal: of the leaders' face, of the follower's or their mean, whichever is nearest to
+  // the line from the leaders' mean to the particle (which the lattice's bumps tilt): where one
+  // side is flat and the other curved or an edge, the flat side's (a curved follower on a flat
+  // face pushes straight into it; along an edge's tilted normal, the pair would stand off too
+  // far), and two edges meeting square meet flat. Neither side a face: that line.
+  const Vec3 out = y[i] - leaders(i, y), leader = leaders(i, surface_normal_),
+             faces = leader - surface_normal_[i];
+  Vec3 n = out.normalized();
+  double best = -1.0;
+  for (const Vec3 &option : {leader, Vec3(-surface_normal_[i]), faces})
+    if (option.norm() > 0.5 && option.normalized().dot(out.normalized()) > best) {
+      best = option.normalized().dot(out.normalized());
+      n = option.normalized();
+    }
+  if (!(n.dot(out) > 0.1 * spacing_) || !(n.dot(out) < reach)) return false;
+  freedom_[i] = Freedom::following;
+  normal_[i] = n;
+  // n . (x_i' - p') = spacing, p the weighted leaders, each particle moving dt ((1 - theta) v0 +
+  // theta v') with its own theta (the leaders' v' taken with the follower's).
+  const Scheme &s = schemes_[body_of_[i]], &t = schemes_[body_of_[nearest]];
+  const double start =
+      n.dot(x_[i] - leaders(i, x_)) +
+      s.dt * n.dot((1.0 - s.theta) * previous_[i] - (1.0 - t.theta) * leaders(i, previous_));
+  follow_offset_[i] = (spacing_ - start) / (s.theta * s.dt);
+  return true;
+}
+
+void ElasticSolids::start_followers(const Group &g) {
+  each(g, [&](std::size_t i) {
+    if (freedom_[i] == Freedom::free) follow(i, x_, 1.01 * spacing_);
+  });
+}
+
+bool ElasticSolids::update_followers(const Group &g) {
+  bool changed = false;
+  std::vector<Vec3> &end = expanded_;  // where each particle ends the step
+  each(g, [&](std::size_t i) { end[i] = schemes_[body_of_[i]].end(x_[i], previous_[i], v_[i]); });
+  each(g, [&](std::size_t i) {
+    if (freedom_[i] == Freedom::following) {
+      // Leaders that pull let go.
+      if (contact_impulse_[i].dot(normal_[i]) < 0.0) {
+        freedom_[i] = Freedom::free;
+        changed = true;
+      }
+      return;
+    }
+    if (freedom_[i] == Freedom::free && follow(i, end, 0.99 * spacing_)) changed = true;
+  });
+  return changed;
+}
+
+void ElasticSolids::follow_leaders(const Group &g) {
+  each_reverse(g, [&](std::size_t i) {
+    if (freedom_[i] != Freedom::following) return;
+    const Vec3 &n = normal_[i];
+    v_[i] = filter(i, v_[i]) + (n.dot(leaders(i, v_)) + follow_offset_[i]) * n;
+  });
+}
+
+void ElasticSolids::contact_impulses(const Group &g) {
+  for (const std::uint32_t k : g.bodies) {
+    const Body &b = bodies_[k];
+    forces(b, v_, false, product_);  // -K v'
+    for (std::size_t i = b.first; i < b.first + b.count; ++i)
+      contact_impulse_[i] = constraint_impulse(i, schemes_[k]);
+  }
+  // A follower's row (with what its own followers gave it added back) is what its leaders gave
+  // it; they got the opposite, each its weight's share.
+  each(g, [&](std::size_t i) {
+    if (freedom_[i] != Freedom::following) return;
+    for (std::size_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c)
+      contact_impulse_[candidates_[c]] += lead_weight_[c] * contact_impulse_[i];
+  });
+}
+
+ElasticSolids::Stats ElasticSolids::solve(const Group &g, double dt, const Vec3 &gravity,
                                           std::span<const Vec3> impulse, const Walls &walls) {
-  const std::size_t first = b.first, n = b.count;
-  const Scheme scheme = this->scheme(b, dt);
   for (std::size_t m = 0; m < movers_.size(); ++m)
     mover_v_[m] = mover_start(static_cast<std::uint32_t>(m));
-  start_contacts(b, walls, scheme);
-  for (std::size_t i = first; i < first + n; ++i) previous_[i] = v_[i];
-  rotations(b);
-  forces(b, x_, true, force_);
-  forces(b, v_, false, product_);  // -K v
-  for (std::size_t i = first; i < first + n; ++i) {
-    rhs_[i] = mass_[i] * v_[i] + dt * (force_[i] + mass_[i] * gravity) +
-              scheme.theta * (1.0 - scheme.theta) * dt * dt * product_[i];
-    if (!impulse.empty()) rhs_[i] += impulse[i];
-    if (held_[i]) v_[i] = held_velocity_[i];
-    if (freedom_[i] == Freedom::moving) follow_mover(i);
+  for (const std::uint32_t k : g.bodies) {
+    const Body &b = bodies_[k];
+    const Scheme &scheme = schemes_[k];
+    start_contacts(b, walls, scheme);
+    for (std::size_t i = b.first; i < b.first + b.count; ++i) previous_[i] = v_[i];
+    rotations(b);
+    forces(b, x_, true, force_);
+    forces(b, v_, false, product_);  // -K v
+    for (std::size_t i = b.first; i < b.first + b.count; ++i) {
+      rhs_[i] = mass_[i] * v_[i] + dt * (force_[i] + mass_[i] * gravity) +
+                scheme.theta * (1.0 - scheme.theta) * dt * dt * product_[i];
+      if (!impulse.empty()) rhs_[i] += impulse[i];
+      if (held_[i]) v_[i] = held_velocity_[i];
+      if (freedom_[i] == Freedom::moving) follow_mover(i);
+    }
+    std::copy_n(rhs_.begin() + b.first, b.count, rhs_base_.begin() + b.first);
   }
+  start_followers(g);
   Stats stats;
-  std::copy_n(rhs_.begin() + first, n, rhs_base_.begin() + first);
   const auto run = [&] {
-    add_gaps(b, scheme);
-    const Stats s = conjugate_gradients(b, scheme);
+    for (const std::uint32_t k : g.bodies) add_gaps(bodies_[k], schemes_[k]);
+    follow_leaders(g);
+    const Stats s = conjugate_gradients(g);
     stats.iterations += s.iterations;
     stats.residual = std::max(stats.residual, s.residual);
+    contact_impulses(g);
   };
   // The contact set settles in a few rounds; a cap keeps a particle that alternates between
   // landing and letting go from costing more.
   constexpr int kContactRounds = 8;
   run();
-  for (int round = 0; round < kContactRounds && update_contacts(b, scheme, walls); ++round) run();
-  reactions(b, scheme, gravity);
+  for (int round = 0; round < kContactRounds; ++round) {
+    bool changed = false;
+    for (const std::uint32_t k : g.bodies)
+      changed = update_contacts(bodies_[k], schemes_[k], walls) || changed;
+    changed = update_followers(g) || changed;
+    if (!changed) break;
+    run();
+  }
+  for (const std::uint32_t k : g.bodies) reactions(bodies_[k], schemes_[k], gravity);
   // Held particles move straight at v' (a link's path over a step is its next pose's business);
   // those at a mover by their gap besides (see touch(): a displacement the solve took in; as a
   // velocity it would outlast the step, and be huge in a short one).
-  for (std::size_t i = first; i < first + n; ++i) {
+  each(g, [&](std::size_t i) {
     if (held_[i]) {
       x_[i] += dt * v_[i];
-      continue;
+      return;
     }
-    x_[i] = scheme.end(x_[i], previous_[i], v_[i]);
+    x_[i] = schemes_[body_of_[i]].end(x_[i], previous_[i], v_[i]);
     if (freedom_[i] == Freedom::moving) x_[i] += gap_[i] * normal_[i];
-  }
+  });
   return stats;
 }
 
@@ -575,8 +792,10 @@ void ElasticSolids::step(double dt, const Vec3 &gravity, std::span<const Vec3> i
        {&mover_v_, &mover_residual_, &mover_direction_, &mover_product_, &mover_preconditioned_})
     a->assign(movers.size(), Vec6::Zero());
   active_.assign(movers.size(), 0);
-  for (const Body &b : bodies_) {
-    const Stats s = solve(b, dt, gravity, impulse, walls);
+  schemes_.clear();
+  for (const Body &b : bodies_) schemes_.push_back(scheme(b, dt));
+  for (const Group &g : find_pairs(dt)) {
+    const Stats s = solve(g, dt, gravity, impulse, walls);
     stats_.iterations = std::max(stats_.iterations, s.iterations);
     stats_.residual = std::max(stats_.residual, s.residual);
   }

@@ -78,6 +78,22 @@
 // after the solve put ten times the lid's energy into the cube's top layer at each landing. A
 // link's joints only make it harder to move than the free body the solve assumes, so the solve
 // errs towards yielding too much, which the next step corrects.
+//
+// Solids touch each other (and a solid folded onto itself touches itself) as a particle touches
+// a moving wall: a particle closer than a spacing (two radii) to another solid's surface (the
+// follower) keeps only its velocity along that surface and moves with it along its normal, so
+// that it ends the step a spacing out. The surface there is the mean of the other solid's
+// particles near the follower (its leaders), weighted by distance, and the normal points from it
+// to the follower: as the follower slides, the surface under it stays flat (a single particle as
+// the leader let a particle over the hollow between others slide off it along the line between
+// the centres, each an inverted pendulum on the one below, and one squeezed between two leaders
+// changed leader at every round). The follower's velocity along the normal is its leaders', not
+// an unknown of its own: the solids in contact are solved together in one filtered CG in those
+// reduced coordinates, so what the leaders give the follower they take back exactly, and a
+// follower does not pass into the other solid however soft the two are (springs between pairs
+// of particles, tried before, let a soft ball sink into a stiff block and push it through the
+// floor). Leaders have a higher index than their follower, so the chains they form end. A
+// particle has one constraint: at a wall it follows no solid. These contacts are frictionless.
 #pragma once
 
 #include "hydrolink/sph/elastic/reference.hpp"
@@ -229,8 +245,40 @@ class ElasticSolids {
     }
   };
   Scheme scheme(const Body &b, double dt) const;
-  Stats solve(const Body &b, double dt, const Vec3 &gravity, std::span<const Vec3> impulse,
+  // The bodies solved together in a step (in increasing index): one, or those whose particles
+  // may touch each other over it (joined by candidate pairs).
+  struct Group {
+    std::vector<std::uint32_t> bodies;
+  };
+  // The step's candidate pairs (into candidate_first_ and candidates_) and the groups they join.
+  std::vector<Group> find_pairs(double dt);
+  // The outward unit normal of its solid's surface at particle i now, or zero inside.
+  Vec3 surface_normal(std::size_t i) const;
+  // sum_c w_c y_c over follower i's leaders.
+  Vec3 leaders(std::size_t i, std::span<const Vec3> y) const;
+  // Every particle of g in increasing index, and in decreasing (leaders before followers).
+  template <class F>
+  void each(const Group &g, F &&f) const;
+  template <class F>
+  void each_reverse(const Group &g, F &&f) const;
+  Stats solve(const Group &g, double dt, const Vec3 &gravity, std::span<const Vec3> impulse,
               const Walls &walls);
+  // Particle i, at y_i, follows the surface of the nearest solid among its candidates from now
+  // on if it is nearer than `reach` to it (the particles at y): it moves with the weighted mean
+  // of that solid's particles near it along the normal from there and ends the step a spacing
+  // out. Whether it follows.
+  bool follow(std::size_t i, std::span<const Vec3> y, double reach);
+  static constexpr double kLeaderReach = 1.6;  // spacings
+  // Free particles of g within a spacing of a leader at the step's start follow it.
+  void start_followers(const Group &g);
+  // After a solve: followers that the leader pulls let go, free particles that would end the
+  // step closer than a spacing to a candidate leader follow it. Whether any changed.
+  bool update_followers(const Group &g);
+  // The followers' velocities along their normals, the leaders' (plus their offsets).
+  void follow_leaders(const Group &g);
+  // What constrains each of g's particles gave it over the solve (contact_impulse_): its row
+  // of A v' - rhs, less what its followers gave it; for a follower, what its leader gave it.
+  void contact_impulses(const Group &g);
   // Fills freedom_ and normal_ for the step's start: held particles, and free ones within a
   // radius of a wall; these stop moving into it (an inelastic impact).
   void start_contacts(const Body &b, const Walls &walls, const Scheme &s);
@@ -240,7 +288,7 @@ class ElasticSolids {
   // weight by more than kFrictionChange of it).
   bool update_contacts(const Body &b, const Scheme &s, const Walls &walls);
   static constexpr double kFrictionChange = 0.1;
-  Stats conjugate_gradients(const Body &b, const Scheme &s);
+  Stats conjugate_gradients(const Group &g);
   // The velocity of mover m's body at x, moving at w (velocity, angular velocity).
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   Vec3 mover_velocity(std::uint32_t m, const Vec6 &w, const Vec3 &x) const;
@@ -257,7 +305,7 @@ class ElasticSolids {
   // What an impulse per particle f does to each mover through its contacts, added to out.
   void add_to_movers(const Body &b, std::span<const Vec3> f, std::span<Vec6> out) const;
   // (A v' - rhs)_i, given product_ = -K v': the impulse that what constrains particle i (its
-  // wall, its holder) gave it over the step.
+  // wall, its holder, its leader and followers) gave it over the step.
   Vec3 constraint_impulse(std::size_t i, const Scheme &s) const;
   // What the elastic forces and the fluid put on b's held particles over the step, into
   // held_impulse_, and what the walls in contact gave its particles, into wall_impulses_.
@@ -279,8 +327,9 @@ class ElasticSolids {
   void add_friction(const Body &b, std::span<const Vec3> u, std::span<const Vec6> w, double sign,
                     std::span<Vec3> out, std::span<Vec6> mover_out) const;
   // What a particle's velocity may do in the solve: anything, only move along a wall (normal_),
-  // move along a mover's wall and with it along the normal, nothing (held).
-  enum class Freedom : std::uint8_t { free, along, moving, none };
+  // move along a mover's wall and with it along the normal, move along a leader's face and with
+  // it along the normal, nothing (held).
+  enum class Freedom : std::uint8_t { free, along, moving, following, none };
   Vec3 filter(std::size_t i, const Vec3 &y) const;
   double volume() const { return spacing_ * spacing_ * spacing_; }
 
@@ -307,6 +356,14 @@ class ElasticSolids {
   std::vector<double> friction_weight_;      // kg, c of the contacts (0: none yet)
   std::vector<double> contact_friction_;     // mu of the contacts
   std::vector<Vec3> rhs_base_;
+  std::vector<Scheme> schemes_;  // each body's, this step
+  // The step's candidate pairs: the leaders particle i may follow are
+  // candidates_[candidate_first_[i] .. candidate_first_[i + 1]], all of higher index.
+  std::vector<std::uint32_t> candidate_first_, candidates_;
+  std::vector<double> lead_weight_;    // of each candidate while its particle follows
+  std::vector<Vec3> surface_normal_;   // of the particles in pairs, at the step's start
+  std::vector<double> follow_offset_;  // m/s, n . (v_i' - v_j') that ends the step a spacing apart
+  std::vector<Vec3> contact_impulse_;  // N s, see contact_impulses()
   std::vector<WallImpulse> wall_impulses_;
   // The movers of a step, their velocities in the solve (the unknowns beside the particles')
   // and its scratch; active: touched by the body being solved.

@@ -1,0 +1,223 @@
+// Elastic solids against each other (sph/elastic/elastic_solids.hpp, "Solids touch each
+// other"): a particle within a spacing of another solid moves with that solid's surface along
+// its normal, both solids in one solve. Two rubber balls thrown at each other in zero gravity
+// bounce apart, keeping their momentum, never passing into each other, gaining no energy; a
+// rubber cube stacked on another on a floor rests on it, a spacing above its top layer; a soft
+// ball dropped on a stiff block on a floor comes to rest on it.
+#include "body_worlds.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+namespace hydrolink {
+namespace {
+
+// Two solids (`a`, `b`: <solid> contents) in a world with `gravity` and `models`; no fluid;
+// `plugin`: more of the plugin's parameters.
+std::unique_ptr<driver::World> build(const std::string &name, const std::string &gravity,
+                                     const std::string &models, double radius, const std::string &a,
+                                     const std::string &b, const std::string &plugin = "") {
+  const std::string text = fmt::format(
+      R"(<?xml version="1.0"?>
+<sdf version="1.9"><world name="{0}"><gravity>{1}</gravity>{2}
+  <plugin filename="hydrolink" name="hydrolink::Fluid">
+    <particle_radius>{3}</particle_radius>{6}
+    <solid name="a">{4}</solid>
+    <solid name="b">{5}</solid>
+  </plugin></world></sdf>
+)",
+      name, gravity, models, radius, a, b, plugin);
+  return driver::build_world(testing::load_text_world(text, name));
+}
+
+// A static floor whose top is z = 0.
+constexpr const char *kFloor = R"(<model name="ground"><static>true</static><link name="l">
+    <collision name="floor"><pose>0 0 -0.05 0 0 0</pose><geometry><box><size>0.3 0.3 0.1</size>
+    </box></geometry></collision></link></model>)";
+
+struct Motion {
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero(), centre = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+};
+
+Motion motion_of(const sph::ElasticSolids &s, std::uint32_t body) {
+  Motion m;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.body_of()[i] == body) {
+      m.momentum += s.mass(i) * s.v()[i];
+      m.centre += s.mass(i) * s.x()[i];
+      m.mass += s.mass(i);
+    }
+  m.centre /= m.mass;
+  return m;
+}
+
+// The closest two particles of different solids, m.
+double closest_pair(const sph::ElasticSolids &s) {
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      if (s.body_of()[i] != s.body_of()[j])
+        closest = std::min(closest, (s.x()[i] - s.x()[j]).norm());
+  return closest;
+}
+
+// Balls of radius 3 cm (E = 0.1 MPa, 4 mm particles) 1 cm apart, each moving at 0.5 m/s at the
+// other, in zero gravity. After 0.2 s they move apart; the momentum of both stays what it was
+// (zero) within 1e-4 of one ball's; no two particles of different balls come closer than half a
+// spacing; the energy never exceeds its start.
+TEST(SolidSolidContact, TwoBallsBounceApartKeepingTheirMomentum) {
+  const std::string ball =
+      "<young_modulus>1e5</young_modulus><shape><pose>{} 0 0 0 0 0</pose><geometry><sphere>"
+      "<radius>0.03</radius></sphere></geometry><velocity>{} 0 0</velocity></shape>";
+  auto world = build("balls", "0 0 0", "", 0.002, fmt::format(fmt::runtime(ball), -0.035, 0.5),
+                     fmt::format(fmt::runtime(ball), 0.035, -0.5));
+  const sph::ElasticSolids &s = world->solids;
+  const Motion a0 = motion_of(s, 0);
+  const double start_energy = s.kinetic_energy() + s.elastic_energy();
+  double drift = 0.0, closest = closest_pair(s), most_energy = start_energy;
+  testing::run_in_memory(*world, 0.2, [&](const driver::World &w, const sph::StepStats &) {
+    const Eigen::Vector3d p = motion_of(w.solids, 0).momentum + motion_of(w.solids, 1).momentum;
+    drift = std::max(drift, p.norm());
+    closest = std::min(closest, closest_pair(w.solids));
+
+    most_energy = std::max(most_energy, w.solids.kinetic_energy() + w.solids.elastic_energy());
+  });
+  const Motion a = motion_of(s, 0), b = motion_of(s, 1);
+  const double spacing = 0.004;
+  std::printf(
+      "  ball a: %.4f m/s before, %.4f m/s after 0.2 s (b %.4f m/s); momentum of both at most "
+      "%.2g of a ball's; closest particles %.2f spacings apart; energy at most %+.3f %% of the "
+      "start's %.4g J, %.1f %% of it left\n",
+      a0.momentum.x() / a0.mass, a.momentum.x() / a.mass, b.momentum.x() / b.mass,
+      drift / a0.momentum.norm(), closest / spacing,
+      100 * (most_energy - start_energy) / start_energy, start_energy,
+      100 * (s.kinetic_energy() + s.elastic_energy()) / start_energy);
+  EXPECT_LT(a.momentum.x(), 0.0);  // bounced back
+  EXPECT_GT(b.momentum.x(), 0.0);
+  EXPECT_LT(drift, 1e-4 * a0.momentum.norm());
+  EXPECT_GT(closest, 0.5 * spacing);
+  EXPECT_LE(most_energy, start_energy * (1.0 + 1e-3));
+}
+
+struct Stack {
+  double start_gap, gap;  // between the cubes' facing layers, m
+  double top_speed, bottom_speed, top_z;
+};
+
+// A 4 cm rubber cube (E = 1 MPa, 5 mm particles) on a floor, a second one a spacing above it
+// (touching), under gravity, for 0.5 s at steps of at most `max_step`.
+Stack stack(double max_step) {
+  const std::string cube =
+      "<young_modulus>1e6</young_modulus><shape><pose>0 0 {} 0 0 0</pose><geometry><box>"
+      "<size>0.04 0.04 0.04</size></box></geometry></shape>";
+  auto world = build(fmt::format("stack_{}", max_step), "0 0 -9.81", kFloor, 0.0025,
+                     fmt::format(fmt::runtime(cube), 0.02), fmt::format(fmt::runtime(cube), 0.06),
+                     fmt::format("<max_time_step>{}</max_time_step>", max_step));
+  const sph::ElasticSolids &s = world->solids;
+  const auto gap = [&] {
+    double top = -1e9, bottom = 1e9;  // the bottom cube's top layer, the top cube's lowest
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.body_of()[i] == 0)
+        top = std::max(top, s.x()[i].z());
+      else
+        bottom = std::min(bottom, s.x()[i].z());
+    return bottom - top;
+  };
+  Stack out;
+  out.start_gap = gap();
+  testing::run_in_memory(*world, 0.5, [](const driver::World &, const sph::StepStats &) {});
+  out.gap = gap();
+  const Motion top = motion_of(s, 1), bottom = motion_of(s, 0);
+  out.top_speed = top.momentum.norm() / top.mass;
+  out.bottom_speed = bottom.momentum.norm() / bottom.mass;
+  out.top_z = top.centre.z();
+  std::printf(
+      "  steps of at most %g s: gap between the cubes' facing layers %.4f mm at the start, "
+      "%.4f mm after 0.5 s (spacing 5 mm); top cube's centre %.3f mm up at %.2g m/s, the "
+      "bottom's at %.2g m/s\n",
+      max_step, 1e3 * out.start_gap, 1e3 * out.gap, 1e3 * out.top_z, out.top_speed,
+      out.bottom_speed);
+  return out;
+}
+
+// At 1 ms steps and at the default ones (up to 5 ms) the top cube comes to rest on the bottom
+// one, its lowest layer a spacing (within 1 %) above the bottom cube's top layer, both still
+// (below 1e-4 m/s).
+TEST(SolidSolidContact, ACubeRestsOnACube) {
+  for (const double max_step : {0.001, 0.005}) {
+    const Stack s = stack(max_step);
+    EXPECT_NEAR(s.gap, 0.005, 0.01 * 0.005);
+    EXPECT_LT(s.top_speed, 1e-4);
+    EXPECT_LT(s.bottom_speed, 1e-4);
+  }
+}
+
+// A soft rubber ball (r = 2 cm, E = 0.1 MPa, 5 mm particles) dropped from 2.3 cm above a stiff
+// block (6 x 6 x 2.5 cm, E = 10 MPa) lying on a floor, at every parameter's default: its energy
+// (kinetic, elastic, gravity's) never exceeds the start's; no two particles of the ball and the
+// block come closer than half a spacing; after 0.8 s the ball rests on the block (its centre of
+// mass below 2 cm/s and within 0.5 mm of the block's axis: nothing pushes it sideways), its
+// lowest particles a spacing (within 5 %) above the block's top layer, and the block on the
+// floor, its lowest particles a radius (within 5 %) above it. The ball's particles follow the
+// block's when the ball is the first solid, the block's the ball's when it is the second.
+TEST(SolidSolidContact, ASoftBallComesToRestOnAStiffBlock) {
+  const std::string ball =
+      "<young_modulus>1e5</young_modulus><poisson_ratio>0.45</poisson_ratio><shape><pose>0 0 "
+      "0.068 0 0 0</pose><geometry><sphere><radius>0.02</radius></sphere></geometry></shape>";
+  const std::string block =
+      "<young_modulus>1e7</young_modulus><shape><pose>0 0 0.0125 0 0 0</pose><geometry><box>"
+      "<size>0.06 0.06 0.025</size></box></geometry></shape>";
+  const double spacing = 0.005;
+  for (const bool ball_first : {true, false}) {
+    auto world = build(fmt::format("ball_on_block_{}", ball_first), "0 0 -9.81", kFloor,
+                       0.5 * spacing, ball_first ? ball : block, ball_first ? block : ball);
+    const sph::ElasticSolids &s = world->solids;
+    const std::uint32_t ball_body = ball_first ? 0 : 1;
+    const auto energy = [&] {
+      double e = s.kinetic_energy() + s.elastic_energy();
+      for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * 9.81 * s.x()[i].z();
+      return e;
+    };
+    // The ball's lowest particle, the block's highest and lowest.
+    const auto levels = [&] {
+      std::array<double, 3> z{1e9, -1e9, 1e9};
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (s.body_of()[i] == ball_body) {
+          z[0] = std::min(z[0], s.x()[i].z());
+        } else {
+          z[1] = std::max(z[1], s.x()[i].z());
+          z[2] = std::min(z[2], s.x()[i].z());
+        }
+      return z;
+    };
+    const double start = energy();
+    double most = start, closest = closest_pair(s);
+    testing::run_in_memory(*world, 0.8, [&](const driver::World &, const sph::StepStats &) {
+      most = std::max(most, energy());
+      closest = std::min(closest, closest_pair(s));
+    });
+    const auto z = levels();
+    const Motion m = motion_of(s, ball_body);
+    const double off_axis = m.centre.head<2>().norm();
+    std::printf(
+        "  ball %s: energy at most %+.4f mJ over the start; closest particles %.2f spacings "
+        "apart; after 0.8 s the ball's lowest particles %.3f mm above the block's top layer "
+        "(spacing 5 mm), its centre at %.2g m/s, %.2g mm off the axis; the block's lowest %.3f "
+        "mm above the floor (radius 2.5 mm)\n",
+        ball_first ? "first" : "second", 1e3 * (most - start), closest / spacing,
+        1e3 * (z[0] - z[1]), m.momentum.norm() / m.mass, 1e3 * off_axis, 1e3 * z[2]);
+    EXPECT_LE(most, start + 1e-6);
+    EXPECT_GT(closest, 0.5 * spacing);
+    EXPECT_NEAR(z[0] - z[1], spacing, 0.05 * spacing);
+    EXPECT_LT(m.momentum.norm() / m.mass, 0.02);
+    EXPECT_LT(off_axis, 5e-4);
+    EXPECT_NEAR(z[2], 0.5 * spacing, 0.05 * spacing);
+  }
+}
+
+}  // namespace
+}  // namespace hydrolink
