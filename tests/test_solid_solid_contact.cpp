@@ -219,5 +219,46 @@ TEST(SolidSolidContact, ASoftBallComesToRestOnAStiffBlock) {
   }
 }
 
+// A 4 x 3 x 3 cm rubber box (E = 0.5 MPa, 5 mm particles), turned 0.3 rad about z, dropped
+// 5 mm onto a heavier, stiffer base (6 x 5 x 3 cm, 2000 kg/m^3, E = 3 MPa) on a frictionless
+// floor, overhanging its edge by 1 cm: nothing throws it sideways off the base's edge (where
+// the lattice tilts the surfaces' normals). After 0.4 s it has moved less than 5 mm sideways,
+// its lowest particles a spacing (within 5 %) above the base's top layer, and the energy
+// (kinetic, elastic, gravity's) never exceeded the start's.
+TEST(SolidSolidContact, ATurnedBoxStaysOnTheEdgeOfABase) {
+  auto world = build(
+      "turned_box", "0 0 -9.81", kFloor, 0.0025,
+      "<density>2000</density><young_modulus>3e6</young_modulus><shape><pose>0 0 0.015 0 0 "
+      "0</pose><geometry><box><size>0.06 0.05 0.03</size></box></geometry></shape>",
+      "<young_modulus>5e5</young_modulus><shape><pose>0.02 0.005 0.05 0 0 0.3</pose><geometry>"
+      "<box><size>0.04 0.03 0.03</size></box></geometry></shape>");
+  const sph::ElasticSolids &s = world->solids;
+  const auto energy = [&] {
+    double e = s.kinetic_energy() + s.elastic_energy();
+    for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * 9.81 * s.x()[i].z();
+    return e;
+  };
+  const Motion start = motion_of(s, 1);
+  const double start_energy = energy();
+  double most = start_energy;
+  testing::run_in_memory(*world, 0.4, [&](const driver::World &, const sph::StepStats &) {
+    most = std::max(most, energy());
+  });
+  double base_top = -1e9, box_bottom = 1e9;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.body_of()[i] == 0)
+      base_top = std::max(base_top, s.x()[i].z());
+    else
+      box_bottom = std::min(box_bottom, s.x()[i].z());
+  const double moved = (motion_of(s, 1).centre - start.centre).head<2>().norm();
+  std::printf(
+      "  after 0.4 s the box moved %.2f mm sideways, its lowest particles %.3f mm above the "
+      "base's top layer (spacing 5 mm); energy at most %+.4f mJ over the start\n",
+      1e3 * moved, 1e3 * (box_bottom - base_top), 1e3 * (most - start_energy));
+  EXPECT_LT(moved, 0.005);
+  EXPECT_NEAR(box_bottom - base_top, 0.005, 0.05 * 0.005);
+  EXPECT_LE(most, start_energy + 1e-6);
+}
+
 }  // namespace
 }  // namespace hydrolink

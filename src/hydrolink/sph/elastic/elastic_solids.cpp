@@ -669,11 +669,13 @@ bool ElasticSolids::follow(std::size_t i, std::span<const Vec3> y, double reach)
   normal_[i] = n;
   // n . (x_i' - p') = spacing, p the weighted leaders, each particle moving dt ((1 - theta) v0 +
   // theta v') with its own theta (the leaders' v' taken with the follower's).
+  // One that starts nearer than a spacing keeps its distance, as at a wall: pushed out to a
+  // spacing along a normal the lattice tilts, a pair would be thrown apart.
   const Scheme &s = schemes_[body_of_[i]], &t = schemes_[body_of_[nearest]];
-  const double start =
-      n.dot(x_[i] - leaders(i, x_)) +
-      s.dt * n.dot((1.0 - s.theta) * previous_[i] - (1.0 - t.theta) * leaders(i, previous_));
-  follow_offset_[i] = (spacing_ - start) / (s.theta * s.dt);
+  const double distance = n.dot(x_[i] - leaders(i, x_));
+  const double start = distance + s.dt * n.dot((1.0 - s.theta) * previous_[i] -
+                                               (1.0 - t.theta) * leaders(i, previous_));
+  follow_offset_[i] = (std::min(distance, spacing_) - start) / (s.theta * s.dt);
   return true;
 }
 

@@ -83,17 +83,17 @@
 // a moving wall: a particle closer than a spacing (two radii) to another solid's surface (the
 // follower) keeps only its velocity along that surface and moves with it along its normal, so
 // that it ends the step a spacing out. The surface there is the mean of the other solid's
-// particles near the follower (its leaders), weighted by distance, and the normal points from it
-// to the follower: as the follower slides, the surface under it stays flat (a single particle as
-// the leader let a particle over the hollow between others slide off it along the line between
-// the centres, each an inverted pendulum on the one below, and one squeezed between two leaders
-// changed leader at every round). The follower's velocity along the normal is its leaders', not
-// an unknown of its own: the solids in contact are solved together in one filtered CG in those
-// reduced coordinates, so what the leaders give the follower they take back exactly, and a
-// follower does not pass into the other solid however soft the two are (springs between pairs
-// of particles, tried before, let a soft ball sink into a stiff block and push it through the
-// floor). Leaders have a higher index than their follower, so the chains they form end. A
-// particle has one constraint: at a wall it follows no solid. These contacts are frictionless.
+// particles near the follower (its leaders), weighted by distance; its normal is the flatter
+// side's face normal (see follow()). As the follower slides, the surface under it stays flat (a
+// single particle as the leader let a particle over the hollow between others slide off it along
+// the line between the centres, each an inverted pendulum on the one below, and one squeezed
+// between two leaders changed leader at every round). The follower's velocity along the normal is
+// its leaders', not an unknown of its own: the solids in contact are solved together in one
+// filtered CG in those reduced coordinates, so what the leaders give the follower they take back
+// exactly, and a follower does not pass into the other solid however soft the two are (springs
+// between pairs of particles, tried before, let a soft ball sink into a stiff block and push it
+// through the floor). Leaders have a higher index than their follower, so the chains they form end.
+// A particle has one constraint: at a wall it follows no solid. These contacts are frictionless.
 #pragma once
 
 #include "hydrolink/sph/elastic/reference.hpp"
@@ -269,15 +269,16 @@ class ElasticSolids {
   // out. Whether it follows.
   bool follow(std::size_t i, std::span<const Vec3> y, double reach);
   static constexpr double kLeaderReach = 1.6;  // spacings
-  // Free particles of g within a spacing of a leader at the step's start follow it.
+  // Free particles of g within a spacing of another solid's surface at the step's start follow
+  // it.
   void start_followers(const Group &g);
-  // After a solve: followers that the leader pulls let go, free particles that would end the
-  // step closer than a spacing to a candidate leader follow it. Whether any changed.
+  // After a solve: followers that their leaders pull let go, free particles that would end the
+  // step closer than a spacing to another solid's surface follow it. Whether any changed.
   bool update_followers(const Group &g);
   // The followers' velocities along their normals, the leaders' (plus their offsets).
   void follow_leaders(const Group &g);
   // What constrains each of g's particles gave it over the solve (contact_impulse_): its row
-  // of A v' - rhs, less what its followers gave it; for a follower, what its leader gave it.
+  // of A v' - rhs, less what its followers gave it; for a follower, what its leaders gave it.
   void contact_impulses(const Group &g);
   // Fills freedom_ and normal_ for the step's start: held particles, and free ones within a
   // radius of a wall; these stop moving into it (an inelastic impact).
