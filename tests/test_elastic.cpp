@@ -107,9 +107,7 @@ Swing swing(Bar bar) {
   bar.cells = {42, 2, 4};
   ElasticSolids s = make_bar(bar);
   const auto energy = [&] {
-    double e = s.elastic_energy() + s.kinetic_energy();
-    for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * kG * s.x()[i].z();
-    return e;
+    return s.elastic_energy() + s.kinetic_energy() + s.gravity_energy(Vec3(0, 0, -kG));
   };
   const double start = energy();
   const double f1 = first_bending_frequency(bar), dt = 1.0 / (100.0 * f1);

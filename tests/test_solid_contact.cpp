@@ -173,9 +173,7 @@ TEST(SolidContact, DroppedBallsComeToRest) {
   for (const double young : {1e6, 1e8, 1e9}) {
     auto world = build(ball_on_floor(young), "ball_on_floor");
     const auto energy = [](const sph::ElasticSolids &s) {
-      double e = s.kinetic_energy() + s.elastic_energy();
-      for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * kG * s.x()[i].z();
-      return e;
+      return s.kinetic_energy() + s.elastic_energy() + s.gravity_energy(Eigen::Vector3d(0, 0, -kG));
     };
     const double start = energy(world->solids);
     double most = start;

@@ -38,6 +38,11 @@ constexpr const char *kFloor = R"(<model name="ground"><static>true</static><lin
     <collision name="floor"><pose>0 0 -0.05 0 0 0</pose><geometry><box><size>0.3 0.3 0.1</size>
     </box></geometry></collision></link></model>)";
 
+// Kinetic, elastic and gravity's, J.
+double energy(const sph::ElasticSolids &s) {
+  return s.kinetic_energy() + s.elastic_energy() + s.gravity_energy(Eigen::Vector3d(0, 0, -9.81));
+}
+
 struct Motion {
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero(), centre = Eigen::Vector3d::Zero();
   double mass = 0.0;
@@ -177,11 +182,6 @@ TEST(SolidSolidContact, ASoftBallComesToRestOnAStiffBlock) {
                        0.5 * spacing, ball_first ? ball : block, ball_first ? block : ball);
     const sph::ElasticSolids &s = world->solids;
     const std::uint32_t ball_body = ball_first ? 0 : 1;
-    const auto energy = [&] {
-      double e = s.kinetic_energy() + s.elastic_energy();
-      for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * 9.81 * s.x()[i].z();
-      return e;
-    };
     // The ball's lowest particle, the block's highest and lowest.
     const auto levels = [&] {
       std::array<double, 3> z{1e9, -1e9, 1e9};
@@ -194,10 +194,10 @@ TEST(SolidSolidContact, ASoftBallComesToRestOnAStiffBlock) {
         }
       return z;
     };
-    const double start = energy();
+    const double start = energy(s);
     double most = start, closest = closest_pair(s);
     testing::run_in_memory(*world, 0.8, [&](const driver::World &, const sph::StepStats &) {
-      most = std::max(most, energy());
+      most = std::max(most, energy(s));
       closest = std::min(closest, closest_pair(s));
     });
     const auto z = levels();
@@ -233,16 +233,11 @@ TEST(SolidSolidContact, ATurnedBoxStaysOnTheEdgeOfABase) {
       "<young_modulus>5e5</young_modulus><shape><pose>0.02 0.005 0.05 0 0 0.3</pose><geometry>"
       "<box><size>0.04 0.03 0.03</size></box></geometry></shape>");
   const sph::ElasticSolids &s = world->solids;
-  const auto energy = [&] {
-    double e = s.kinetic_energy() + s.elastic_energy();
-    for (std::size_t i = 0; i < s.size(); ++i) e += s.mass(i) * 9.81 * s.x()[i].z();
-    return e;
-  };
   const Motion start = motion_of(s, 1);
-  const double start_energy = energy();
+  const double start_energy = energy(s);
   double most = start_energy;
   testing::run_in_memory(*world, 0.4, [&](const driver::World &, const sph::StepStats &) {
-    most = std::max(most, energy());
+    most = std::max(most, energy(s));
   });
   double base_top = -1e9, box_bottom = 1e9;
   for (std::size_t i = 0; i < s.size(); ++i)

@@ -599,10 +599,11 @@ std::vector<ElasticSolids::Group> ElasticSolids::find_pairs(double dt) {
   }
   std::partial_sum(candidate_first_.begin(), candidate_first_.end(), candidate_first_.begin());
   lead_weight_.assign(candidates_.size(), 0.0);
-  for (const auto &[i, j] : near) {
-    surface_normal_[i] = surface_normal(i);
-    surface_normal_[j] = surface_normal(j);
-  }
+  std::vector<std::uint32_t> in_pairs;  // each once: a particle is in many pairs
+  for (const auto &[i, j] : near) in_pairs.insert(in_pairs.end(), {i, j});
+  std::sort(in_pairs.begin(), in_pairs.end());
+  in_pairs.erase(std::unique(in_pairs.begin(), in_pairs.end()), in_pairs.end());
+  for (const std::uint32_t i : in_pairs) surface_normal_[i] = surface_normal(i);
   // Bodies joined by a pair are solved together: union-find, each set under its lowest body.
   std::vector<std::uint32_t> root(bodies_.size());
   std::iota(root.begin(), root.end(), 0u);
@@ -825,6 +826,10 @@ double ElasticSolids::elastic_energy() const {
 double ElasticSolids::kinetic_energy() const {
   return deterministic_sum(size(),
                            [&](std::size_t i) { return 0.5 * mass_[i] * v_[i].squaredNorm(); });
+}
+
+double ElasticSolids::gravity_energy(const Vec3 &gravity) const {
+  return deterministic_sum(size(), [&](std::size_t i) { return -mass_[i] * gravity.dot(x_[i]); });
 }
 
 std::vector<double> ElasticSolids::von_mises() const {

@@ -205,6 +205,8 @@ class ElasticSolids {
   // The energies now, J: E above, and the kinetic energy.
   double elastic_energy() const;
   double kinetic_energy() const;
+  // The energy of the particles' weight, -sum_i m_i g . x_i (J; zero at the origin).
+  double gravity_energy(const Vec3 &gravity) const;
   // Von Mises stress of each particle's corotated Cauchy stress now, Pa.
   std::vector<double> von_mises() const;
 
