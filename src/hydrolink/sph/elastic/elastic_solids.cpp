@@ -245,13 +245,20 @@ void ElasticSolids::add_to_movers(const Body &b, std::span<const Vec3> f,
   }
 }
 
-Vec3 ElasticSolids::wall_velocity(std::size_t i, std::span<const Vec6> w) const {
-  if (freedom_[i] != Freedom::moving) return Vec3::Zero();
-  return mover_velocity(mover_of_[i], w[mover_of_[i]], x_[i]);
+Vec3 ElasticSolids::touched_velocity(std::size_t i, std::span<const Vec3> u,
+                                     std::span<const Vec6> w) const {
+  switch (freedom_[i]) {
+    case Freedom::moving:
+      return mover_velocity(mover_of_[i], w[mover_of_[i]], x_[i]);
+    case Freedom::following:
+      return leaders(i, u);
+    default:
+      return Vec3::Zero();
+  }
 }
 
-Vec3 ElasticSolids::slip(std::size_t i, const Vec3 &u, const Vec3 &wall) const {
-  const Vec3 relative = u - wall;
+Vec3 ElasticSolids::slip(std::size_t i, const Vec3 &u, const Vec3 &surface) const {
+  const Vec3 relative = u - surface;
   return relative - normal_[i].dot(relative) * normal_[i];
 }
 
@@ -260,11 +267,15 @@ void ElasticSolids::add_friction(const Body &b, std::span<const Vec3> u, std::sp
                                  std::span<Vec6> mover_out) const {
   for (std::size_t i = b.first; i < b.first + b.count; ++i) {
     if (friction_weight_[i] == 0.0) continue;
-    const Vec3 f = sign * friction_weight_[i] * slip(i, u[i], wall_velocity(i, w));
+    const Vec3 f = sign * friction_weight_[i] * slip(i, u[i], touched_velocity(i, u, w));
     out[i] += f;
-    if (freedom_[i] != Freedom::moving) continue;
-    mover_out[mover_of_[i]].head<3>() -= f;
-    mover_out[mover_of_[i]].tail<3>() -= (x_[i] - movers_[mover_of_[i]].centre).cross(f);
+    if (freedom_[i] == Freedom::following) {
+      for (std::size_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c)
+        out[candidates_[c]] -= lead_weight_[c] * f;
+    } else if (freedom_[i] == Freedom::moving) {
+      mover_out[mover_of_[i]].head<3>() -= f;
+      mover_out[mover_of_[i]].tail<3>() -= (x_[i] - movers_[mover_of_[i]].centre).cross(f);
+    }
   }
 }
 
@@ -295,22 +306,21 @@ ElasticSolids::Stats ElasticSolids::conjugate_gradients(const Group &g) {
     out << movers_[m].mass * w.head<3>(), movers_[m].inertia * w.tail<3>();
     return out;
   };
-  // What rows r of the particles (with mover rows mr) do to the unknowns: the followers' along
-  // their normals go to their leaders (in increasing index, so a chain passes them on), the
-  // contacts' at movers to the movers, then the filter; the friction's rows for velocities
-  // (u, w), times sign, are added.
+  // What rows r of the particles (with mover rows mr) do to the unknowns: first the friction's
+  // rows for velocities (u, w), times sign, are added (a leader's share of its follower's
+  // friction is its own row, which it passes on as its other rows), then the followers' rows
+  // along their normals go to their leaders (in increasing index, so a chain passes them on),
+  // the contacts' at movers to the movers, then the filter.
   const auto gather = [&](std::span<Vec3> r, std::span<Vec6> mr, std::span<const Vec3> u,
                           std::span<const Vec6> w, double sign) {
+    for (const std::uint32_t k : g.bodies) add_friction(bodies_[k], u, w, sign, r, mr);
     each(g, [&](std::size_t i) {
       if (freedom_[i] != Freedom::following) return;
       const Vec3 along = normal_[i].dot(r[i]) * normal_[i];
       for (std::size_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c)
         r[candidates_[c]] += lead_weight_[c] * along;
     });
-    for (const std::uint32_t k : g.bodies) {
-      add_to_movers(bodies_[k], r, mr);
-      add_friction(bodies_[k], u, w, sign, r, mr);
-    }
+    for (const std::uint32_t k : g.bodies) add_to_movers(bodies_[k], r, mr);
     for (std::size_t m = 0; m < movers; ++m)
       if (!active_[m]) mr[m].setZero();
     each(g, [&](std::size_t i) { r[i] = filter(i, r[i]); });
@@ -499,6 +509,19 @@ void ElasticSolids::start_contacts(const Body &b, const Walls &walls, const Sche
   }
 }
 
+bool ElasticSolids::update_friction(std::size_t i, double normal_impulse) {
+  // A contact holds by friction from the solve after its first (which gives its push), weighted
+  // by its slip at the step's start, then by that of the last solve.
+  const double slip = friction_weight_[i] == 0.0
+                          ? start_slip_[i]
+                          : this->slip(i, v_[i], touched_velocity(i, v_, mover_v_)).norm();
+  const double weight =
+      contact_friction_[i] * normal_impulse / std::max(slip, bodies_[body_of_[i]].creep_speed);
+  const bool changed = std::abs(weight - friction_weight_[i]) > kFrictionChange * weight;
+  friction_weight_[i] = weight;
+  return changed;
+}
+
 bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls &walls) {
   if (!walls) return false;
   const double radius = 0.5 * spacing_;
@@ -514,14 +537,7 @@ bool ElasticSolids::update_contacts(const Body &b, const Scheme &s, const Walls 
         changed = true;
         continue;
       }
-      // One that pushes holds by friction from the next solve on (the first needs its push),
-      // weighted by its slip at the step's start, then by that of the last solve.
-      const double slip = friction_weight_[i] == 0.0
-                              ? start_slip_[i]
-                              : this->slip(i, v_[i], wall_velocity(i, mover_v_)).norm();
-      const double weight = contact_friction_[i] * normal_impulse / std::max(slip, b.creep_speed);
-      if (std::abs(weight - friction_weight_[i]) > kFrictionChange * weight) changed = true;
-      friction_weight_[i] = weight;
+      changed = update_friction(i, normal_impulse) || changed;
       continue;
     }
     // A follower that would end in a wall meets the wall instead (one constraint a particle).
@@ -668,6 +684,10 @@ bool ElasticSolids::follow(std::size_t i, std::span<const Vec3> y, double reach)
   if (!(n.dot(out) > 0.1 * spacing_) || !(n.dot(out) < reach)) return false;
   freedom_[i] = Freedom::following;
   normal_[i] = n;
+  friction_weight_[i] = 0.0;
+  contact_friction_[i] =
+      std::min(bodies_[body_of_[i]].friction, bodies_[body_of_[nearest]].friction);
+  start_slip_[i] = slip(i, previous_[i], leaders(i, previous_)).norm();
   // n . (x_i' - p') = spacing, p the weighted leaders, each particle moving dt ((1 - theta) v0 +
   // theta v') with its own theta (the leaders' v' taken with the follower's).
   // One that starts nearer than a spacing keeps its distance, as at a wall: pushed out to a
@@ -692,9 +712,13 @@ bool ElasticSolids::update_followers(const Group &g) {
   each(g, [&](std::size_t i) { end[i] = schemes_[body_of_[i]].end(x_[i], previous_[i], v_[i]); });
   each(g, [&](std::size_t i) {
     if (freedom_[i] == Freedom::following) {
-      // Leaders that pull let go.
-      if (contact_impulse_[i].dot(normal_[i]) < 0.0) {
+      // Leaders that pull let go; those that push hold by friction.
+      const double normal_impulse = contact_impulse_[i].dot(normal_[i]);
+      if (normal_impulse < 0.0) {
         freedom_[i] = Freedom::free;
+        friction_weight_[i] = 0.0;
+        changed = true;
+      } else if (update_friction(i, normal_impulse)) {
         changed = true;
       }
       return;

@@ -93,7 +93,10 @@
 // exactly, and a follower does not pass into the other solid however soft the two are (springs
 // between pairs of particles, tried before, let a soft ball sink into a stiff block and push it
 // through the floor). Leaders have a higher index than their follower, so the chains they form end.
-// A particle has one constraint: at a wall it follows no solid. These contacts are frictionless.
+// A particle has one constraint: at a wall it follows no solid. Friction between solids is the
+// walls' regularised Coulomb law above, the slip taken against the leaders' mean velocity and
+// what the follower gets the leaders taking back, each its weight's share; mu is the smaller
+// of the two solids' (as DART combines two surfaces').
 #pragma once
 
 #include "hydrolink/sph/elastic/reference.hpp"
@@ -126,7 +129,7 @@ class ElasticSolids {
     double tolerance = 1e-6;    // relative residual of the solve
     double grid_damping = 0.0;  // damping ratio of the fastest lattice vibration (kGridDamping)
     double step_dissipation = 0.0;  // kStepDissipation; 0: the trapezoidal rule
-    double friction = 0.0;          // Coulomb's coefficient against walls (see WallTouch)
+    double friction = 0.0;  // Coulomb's coefficient against walls (see WallTouch) and solids
     double creep_speed = 1e-3;      // m/s, kCreepSpeed
 
     double mu() const { return young_modulus / (2.0 * (1.0 + poisson_ratio)); }
@@ -291,6 +294,9 @@ class ElasticSolids {
   // weight by more than kFrictionChange of it).
   bool update_contacts(const Body &b, const Scheme &s, const Walls &walls);
   static constexpr double kFrictionChange = 0.1;
+  // Contact i (at a wall or following) pushes with `normal_impulse` >= 0 in the last solve: its
+  // friction weight for the next. Whether it changed by more than kFrictionChange of it.
+  bool update_friction(std::size_t i, double normal_impulse);
   Stats conjugate_gradients(const Group &g);
   // The velocity of mover m's body at x, moving at w (velocity, angular velocity).
   using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -320,13 +326,15 @@ class ElasticSolids {
              const Scheme &s);
   // The right-hand side with the gaps of the particles at movers (rhs_base_ without).
   void add_gaps(const Body &b, const Scheme &s);
-  // The velocity of contact i's wall at the particle for mover velocities w (zero for a
-  // static wall), and the particle's slip on a wall moving at `wall` when it moves at u: their
-  // difference along the wall.
-  Vec3 wall_velocity(std::size_t i, std::span<const Vec6> w) const;
-  Vec3 slip(std::size_t i, const Vec3 &u, const Vec3 &wall) const;
+  // The velocity of the surface particle i touches, for particle velocities u and mover
+  // velocities w: a mover's there, its leaders' (their weighted mean), or zero (a static wall or
+  // none); and the particle's slip on a surface moving at `surface` when it moves at u: their
+  // difference along the surface.
+  Vec3 touched_velocity(std::size_t i, std::span<const Vec3> u, std::span<const Vec6> w) const;
+  Vec3 slip(std::size_t i, const Vec3 &u, const Vec3 &surface) const;
   // The friction's rows of A for velocities (u, w), times `sign`, added to out and mover_out:
-  // c_i slip_i on each particle, the opposite on its mover.
+  // c_i slip_i on each particle, the opposite on its mover or its leaders (each its weight's
+  // share).
   void add_friction(const Body &b, std::span<const Vec3> u, std::span<const Vec6> w, double sign,
                     std::span<Vec3> out, std::span<Vec6> mover_out) const;
   // What a particle's velocity may do in the solve: anything, only move along a wall (normal_),

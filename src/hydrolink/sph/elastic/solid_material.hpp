@@ -47,10 +47,11 @@ inline constexpr Parameter kSolidTolerance{
 
 inline constexpr Parameter kSolidFriction{
     "friction", "", 0, kNonNegative,
-    "Coulomb friction coefficient mu of the solid against the static walls and the links: the "
-    "tangential impulse at a contact is at most mu times the normal one. A contact takes the "
-    "smaller of this and its collision's <surface><friction><ode><mu> (1 unless given), as "
-    "DART combines two surfaces'. 0: frictionless (the contact Hertz's theory assumes)."};
+    "Coulomb friction coefficient mu of the solid against the static walls, the links and "
+    "other solids: the tangential impulse at a contact is at most mu times the normal one. A "
+    "contact takes the smaller of this and its collision's <surface><friction><ode><mu> (1 "
+    "unless given), or the other solid's <friction>, as DART combines two surfaces'. 0: "
+    "frictionless (the contact Hertz's theory assumes)."};
 inline constexpr Parameter kCreepSpeed{
     "creep_speed", "m/s", 1e-3, kPositive,
     "Slip speed below which the friction is proportional to the slip instead of mu times the "
