@@ -128,11 +128,12 @@ endfunction()
 _cli_script(cli.render render.sh 120)
 # `hydrolink view`: the replay page in headless Chromium, and paths outside the page (404).
 _cli_script(cli.view view.sh 180)
-# The same on a world with an elastic solid and no fluid: the solid drawn where it is.
+# The same on a world with an elastic solid and no fluid: the solid drawn where it is (six
+# frames, 0.1 s: the sanitizers' build takes two minutes for 0.2 s of the beam).
 add_test(NAME cli.view_solid COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view.sh ${_cli_bin}
          ${CMAKE_SOURCE_DIR}/worlds/cantilever.sdf)
 set_tests_properties(cli.view_solid PROPERTIES LABELS unit TIMEOUT 180
-                     ENVIRONMENT OMP_NUM_THREADS=1)
+                     ENVIRONMENT "OMP_NUM_THREADS=1;VIEW_UNTIL=0.1")
 # `hydrolink run --view`: the live page in headless Chromium, two clients, a garbage frame, a
 # client that never reads; the frames byte-identical to a run without viewer.
 _cli_script(cli.live_view live_view.sh 300)
