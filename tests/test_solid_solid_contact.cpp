@@ -259,13 +259,13 @@ TEST(SolidSolidContact, ATurnedBoxStaysOnTheEdgeOfABase) {
 // A 3 cm rubber cube (E = 1 MPa, 5 mm particles) resting on a rubber block (10 x 5 x 1.5 cm,
 // its lowest layer clamped) under gravity tilted by 30 degrees towards +x, the cube's friction
 // `cube_mu` and the block's `block_mu`, for 0.2 s: the cube's acceleration along the slope
-// between 0.1 and 0.2 s and its speed at the end. The cube is the first solid, so its particles
-// follow the block's surface.
+// between 0.1 and 0.2 s and its speed at the end. The cube's particles follow the block's
+// surface when it is the first solid, the block's the cube's when it is the second.
 struct SolidSlide {
   double acceleration, speed;
 };
 
-SolidSlide slide_on_block(double cube_mu, double block_mu) {
+SolidSlide slide_on_block(double cube_mu, double block_mu, bool cube_first) {
   constexpr double kSlope = std::numbers::pi / 6;
   const std::string cube = fmt::format(
       "<young_modulus>1e6</young_modulus><friction>{}</friction><shape><pose>0 0 0.015 0 0 "
@@ -277,35 +277,43 @@ SolidSlide slide_on_block(double cube_mu, double block_mu) {
       "<pose>0.025 0 -0.0125 0 0 0</pose><geometry><box><size>0.11 0.06 0.0051</size></box>"
       "</geometry></attach>",
       block_mu);
-  auto world = build(fmt::format("cube_on_block_{}_{}", cube_mu, block_mu),
+  auto world = build(fmt::format("cube_on_block_{}_{}_{}", cube_mu, block_mu, cube_first),
                      fmt::format("{} 0 {}", 9.81 * std::sin(kSlope), -9.81 * std::cos(kSlope)), "",
-                     0.0025, cube, block);
+                     0.0025, cube_first ? cube : block, cube_first ? block : cube);
+  const std::uint32_t cube_body = cube_first ? 0 : 1;
   double t1 = -1.0, v1 = 0.0;
   testing::run_in_memory(*world, 0.2, [&](const driver::World &w, const sph::StepStats &) {
     if (t1 < 0.0 && w.fluid.time() >= 0.1) {
       t1 = w.fluid.time();
-      const Motion m = motion_of(w.solids, 0);
+      const Motion m = motion_of(w.solids, cube_body);
       v1 = m.momentum.x() / m.mass;
     }
   });
-  const Motion m = motion_of(world->solids, 0);
+  const Motion m = motion_of(world->solids, cube_body);
   const double v = m.momentum.x() / m.mass;
   return {(v - v1) / (world->fluid.time() - t1), v};
 }
 
 // Coulomb's friction between solids, mu the smaller of the two solids' <friction>: at mu = 0.3
 // the cube slides down the block at g (sin 30 - mu cos 30) within 5 %, whichever solid says
-// 0.3; at mu = 0.8, above tan 30 = 0.577, it holds, creeping at less than the creep speed
-// (1 mm/s) at the end.
+// 0.3 and whichever is the first (the block's particles then take up the cube's surface at its
+// front edge and drop it at its rear as it passes); at mu = 0.8, above tan 30 = 0.577, it holds,
+// creeping at less than the creep speed (1 mm/s) at the end.
 TEST(SolidSolidContact, FrictionHoldsOrSlidesACubeOnABlock) {
-  for (const auto &[cube_mu, block_mu] : {std::pair{0.3, 1.0}, {0.8, 0.3}, {0.8, 1.0}}) {
-    const double mu = std::min(cube_mu, block_mu), slope = std::numbers::pi / 6;
+  struct Case {
+    double cube_mu, block_mu;
+    bool cube_first;
+  };
+  for (const Case c :
+       {Case{0.3, 1.0, true}, Case{0.8, 0.3, true}, Case{0.3, 1.0, false}, Case{0.8, 1.0, true}}) {
+    const double mu = std::min(c.cube_mu, c.block_mu), slope = std::numbers::pi / 6;
     const double expected = std::max(0.0, 9.81 * (std::sin(slope) - mu * std::cos(slope)));
-    const SolidSlide s = slide_on_block(cube_mu, block_mu);
+    const SolidSlide s = slide_on_block(c.cube_mu, c.block_mu, c.cube_first);
     std::printf(
-        "  mu %.1f (the cube's %.1f, the block's %.1f): acceleration along the slope %.4f "
-        "m/s^2, Coulomb %.4f m/s^2; %.3g m/s at 0.2 s\n",
-        mu, cube_mu, block_mu, s.acceleration, expected, s.speed);
+        "  mu %.1f (the cube's %.1f, the block's %.1f; the cube %s): acceleration along the "
+        "slope %.4f m/s^2, Coulomb %.4f m/s^2; %.3g m/s at 0.2 s\n",
+        mu, c.cube_mu, c.block_mu, c.cube_first ? "first" : "second", s.acceleration, expected,
+        s.speed);
     if (expected > 0.0) {
       EXPECT_NEAR(s.acceleration, expected, 0.05 * expected);
     } else {
@@ -313,6 +321,5 @@ TEST(SolidSolidContact, FrictionHoldsOrSlidesACubeOnABlock) {
     }
   }
 }
-
 }  // namespace
 }  // namespace hydrolink

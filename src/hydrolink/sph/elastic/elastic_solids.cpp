@@ -84,6 +84,7 @@ ElasticSolids::ElasticSolids(std::vector<Body> bodies, std::vector<Vec3> rest,
   for (auto *a : {&force_, &previous_, &rhs_, &residual_, &direction_, &product_, &preconditioned_,
                   &normal_, &held_velocity_, &held_impulse_, &contact_impulse_, &surface_normal_})
     a->assign(n, Vec3::Zero());
+  surface_openness_.assign(n, 0.0);
   compression_.assign(n, 0.0);
   freedom_.assign(n, Freedom::free);
   contact_wall_.assign(n, kNone);
@@ -578,8 +579,8 @@ void ElasticSolids::each_reverse(const Group &g, F &&f) const {
 
 Vec3 ElasticSolids::surface_normal(std::size_t i) const {
   // Its neighbours at rest lie inward: the weighted sum of their offsets, turned as the
-  // particle is, points out, by about 0.3 to 0.5 of the neighbourhood's weight at a face and
-  // nearly zero inside.
+  // particle is, points out, by a share of the neighbourhood's weight (its openness) that grows
+  // from a face to an edge to a corner, and is nearly zero inside.
   Vec3 in = Vec3::Zero();
   double weight = 0.0;
   for (const ReferencePair &q : reference_.of(i)) {
@@ -588,7 +589,7 @@ Vec3 ElasticSolids::surface_normal(std::size_t i) const {
   }
   if (!(weight > 0.0)) return Vec3::Zero();
   const Vec3 out = -polar(deformation_gradient(i, x_)).rotation * in / weight;
-  return out.norm() > 0.15 ? Vec3(out.normalized()) : Vec3::Zero();
+  return out.norm() > 0.15 ? out : Vec3::Zero();
 }
 
 Vec3 ElasticSolids::leaders(std::size_t i, std::span<const Vec3> y) const {
@@ -619,7 +620,11 @@ std::vector<ElasticSolids::Group> ElasticSolids::find_pairs(double dt) {
   for (const auto &[i, j] : near) in_pairs.insert(in_pairs.end(), {i, j});
   std::sort(in_pairs.begin(), in_pairs.end());
   in_pairs.erase(std::unique(in_pairs.begin(), in_pairs.end()), in_pairs.end());
-  for (const std::uint32_t i : in_pairs) surface_normal_[i] = surface_normal(i);
+  for (const std::uint32_t i : in_pairs) {
+    const Vec3 out = surface_normal(i);
+    surface_openness_[i] = out.norm();
+    surface_normal_[i] = out.norm() > 0.0 ? Vec3(out / out.norm()) : Vec3::Zero();
+  }
   // Bodies joined by a pair are solved together: union-find, each set under its lowest body.
   std::vector<std::uint32_t> root(bodies_.size());
   std::iota(root.begin(), root.end(), 0u);
@@ -641,6 +646,41 @@ std::vector<ElasticSolids::Group> ElasticSolids::find_pairs(double dt) {
     out[group_of[find(b)]].bodies.push_back(b);
   }
   return out;
+}
+
+Vec3 ElasticSolids::contact_normal(std::size_t i, const Vec3 &out) const {
+  const Vec3 unit_out = out.normalized(), leader = leaders(i, surface_normal_),
+             own = -surface_normal_[i];
+  // A face against an edge or a corner (whose particles miss more neighbours: an openness of
+  // about 0.23 at a face of a cubic lattice, 0.39 at an edge, 0.61 at a corner): the face's
+  // normal while the particle lies over it, within atan(1/2) of it (for two particles a spacing
+  // apart across the face: within a radius of the other's outermost particle). Without this, a
+  // block's particles under a cube sliding across them took the cube's edge normal at its
+  // front and rear edges, each row pushing back as a bump would, and the cube slid at 0.57 of
+  // Coulomb's acceleration.
+  double leader_openness = 0.0;
+  for (std::size_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c)
+    leader_openness += lead_weight_[c] * surface_openness_[candidates_[c]];
+  const double own_openness = surface_openness_[i];
+  const auto over = [&](const Vec3 &normal) {
+    return normal.norm() > 0.5 && normal.normalized().dot(unit_out) > 2.0 / std::sqrt(5.0);
+  };
+  if (own_openness > 0.0 && own_openness < kFlatter * leader_openness && over(own)) return own;
+  if (leader_openness > 0.0 && leader_openness < kFlatter * own_openness && over(leader))
+    return leader.normalized();
+  // Otherwise of the leaders' face, of the follower's or their mean, whichever is nearest to
+  // the line from the leaders' mean to the particle (which the lattice's bumps tilt): where one
+  // side is flat and the other curved, the flat side's (a curved follower on a flat face pushes
+  // straight into it; along a tilted normal, the pair would stand off too far), and two edges
+  // meeting square meet flat. Neither side a face: that line.
+  Vec3 n = unit_out;
+  double best = -1.0;
+  for (const Vec3 &option : {leader, own, Vec3(leader + own)})
+    if (option.norm() > 0.5 && option.normalized().dot(unit_out) > best) {
+      best = option.normalized().dot(unit_out);
+      n = option.normalized();
+    }
+  return n;
 }
 
 bool ElasticSolids::follow(std::size_t i, std::span<const Vec3> y, double reach) {
@@ -667,20 +707,7 @@ bool ElasticSolids::follow(std::size_t i, std::span<const Vec3> y, double reach)
   }
   if (!(total > 0.0)) return false;
   for (std::size_t c = first; c < last; ++c) lead_weight_[c] /= total;
-  // The normal: of the leaders' face, of the follower's or their mean, whichever is nearest to
-  // the line from the leaders' mean to the particle (which the lattice's bumps tilt): where one
-  // side is flat and the other curved or an edge, the flat side's (a curved follower on a flat
-  // face pushes straight into it; along an edge's tilted normal, the pair would stand off too
-  // far), and two edges meeting square meet flat. Neither side a face: that line.
-  const Vec3 out = y[i] - leaders(i, y), leader = leaders(i, surface_normal_),
-             faces = leader - surface_normal_[i];
-  Vec3 n = out.normalized();
-  double best = -1.0;
-  for (const Vec3 &option : {leader, Vec3(-surface_normal_[i]), faces})
-    if (option.norm() > 0.5 && option.normalized().dot(out.normalized()) > best) {
-      best = option.normalized().dot(out.normalized());
-      n = option.normalized();
-    }
+  const Vec3 out = y[i] - leaders(i, y), n = contact_normal(i, out);
   if (!(n.dot(out) > 0.1 * spacing_) || !(n.dot(out) < reach)) return false;
   freedom_[i] = Freedom::following;
   normal_[i] = n;

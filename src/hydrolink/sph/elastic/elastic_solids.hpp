@@ -84,9 +84,9 @@
 // follower) keeps only its velocity along that surface and moves with it along its normal, so
 // that it ends the step a spacing out. The surface there is the mean of the other solid's
 // particles near the follower (its leaders), weighted by distance; its normal is the flatter
-// side's face normal (see follow()). As the follower slides, the surface under it stays flat (a
-// single particle as the leader let a particle over the hollow between others slide off it along
-// the line between the centres, each an inverted pendulum on the one below, and one squeezed
+// side's face normal (see contact_normal()). As the follower slides, the surface under it stays
+// flat (a single particle as the leader let a particle over the hollow between others slide off it
+// along the line between the centres, each an inverted pendulum on the one below, and one squeezed
 // between two leaders changed leader at every round). The follower's velocity along the normal is
 // its leaders', not an unknown of its own: the solids in contact are solved together in one
 // filtered CG in those reduced coordinates, so what the leaders give the follower they take back
@@ -257,8 +257,14 @@ class ElasticSolids {
   };
   // The step's candidate pairs (into candidate_first_ and candidates_) and the groups they join.
   std::vector<Group> find_pairs(double dt);
-  // The outward unit normal of its solid's surface at particle i now, or zero inside.
+  // The outward normal of its solid's surface at particle i now, its length the particle's
+  // openness (see the .cpp), or zero inside.
   Vec3 surface_normal(std::size_t i) const;
+  // The normal of follower i's contact, `out` from its leaders' mean to it.
+  Vec3 contact_normal(std::size_t i, const Vec3 &out) const;
+  // How much flatter a side's particles must be than the other's (in openness) to give the
+  // normal.
+  static constexpr double kFlatter = 0.75;
   // sum_c w_c y_c over follower i's leaders.
   Vec3 leaders(std::size_t i, std::span<const Vec3> y) const;
   // Every particle of g in increasing index, and in decreasing (leaders before followers).
@@ -372,7 +378,8 @@ class ElasticSolids {
   // candidates_[candidate_first_[i] .. candidate_first_[i + 1]], all of higher index.
   std::vector<std::uint32_t> candidate_first_, candidates_;
   std::vector<double> lead_weight_;    // of each candidate while its particle follows
-  std::vector<Vec3> surface_normal_;   // of the particles in pairs, at the step's start
+  std::vector<Vec3> surface_normal_;   // unit, of the particles in pairs, at the step's start
+  std::vector<double> surface_openness_;  // ... and their openness
   std::vector<double> follow_offset_;  // m/s, n . (v_i' - v_j') that ends the step a spacing apart
   std::vector<Vec3> contact_impulse_;  // N s, see contact_impulses()
   std::vector<WallImpulse> wall_impulses_;
