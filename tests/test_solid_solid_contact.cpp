@@ -3,7 +3,8 @@
 // its normal, both solids in one solve. Two rubber balls thrown at each other in zero gravity
 // bounce apart, keeping their momentum, never passing into each other, gaining no energy; a
 // rubber cube stacked on another on a floor rests on it, a spacing above its top layer; a soft
-// ball dropped on a stiff block on a floor comes to rest on it.
+// ball dropped on a stiff block on a floor comes to rest on it; a solid folded onto itself
+// rests on itself; a cube on a tilted block slides or holds as Coulomb's friction has it.
 #include "body_worlds.hpp"
 
 #include <gtest/gtest.h>
@@ -254,6 +255,62 @@ TEST(SolidSolidContact, ATurnedBoxStaysOnTheEdgeOfABase) {
   EXPECT_LT(moved, 0.005);
   EXPECT_NEAR(box_bottom - base_top, 0.005, 0.05 * 0.005);
   EXPECT_LE(most, start_energy + 1e-6);
+}
+
+// A C-shaped rubber solid (E = 0.1 MPa, 5 mm particles) lying on a floor: a 10 x 3 x 1 cm
+// slab, a 1 cm wall at its end and a second slab 1.5 cm above the first, held by the wall only.
+// Free, the upper arm would sag 15 cm; it touches the lower one (their facing layers four
+// spacings apart at rest) and comes to rest on it. No particle of the upper arm comes nearer
+// than half a spacing to one of the lower; after 0.5 s the upper arm's lowest particles are a
+// spacing (within 10 %: the arm still swings a little, undamped) above the lower's top layer,
+// and the energy (kinetic, elastic, gravity's) never exceeded its start.
+TEST(SolidSolidContact, AFoldedSolidTouchesItself) {
+  const std::string text = fmt::format(R"(<?xml version="1.0"?>
+<sdf version="1.9"><world name="c_shape">{}
+  <plugin filename="hydrolink" name="hydrolink::Fluid">
+    <particle_radius>0.0025</particle_radius>
+    <solid name="c"><young_modulus>1e5</young_modulus>
+      <shape><pose>0.05 0 0.005 0 0 0</pose><geometry><box><size>0.1 0.03 0.01</size></box>
+        </geometry></shape>
+      <shape><pose>-0.005 0 0.0175 0 0 0</pose><geometry><box><size>0.01 0.03 0.035</size>
+        </box></geometry></shape>
+      <shape><pose>0.05 0 0.03 0 0 0</pose><geometry><box><size>0.1 0.03 0.01</size></box>
+        </geometry></shape>
+    </solid>
+  </plugin></world></sdf>
+)",
+                                       kFloor);
+  auto world = driver::build_world(testing::load_text_world(text, "c_shape"));
+  const sph::ElasticSolids &s = world->solids;
+  std::vector<std::size_t> upper, lower;  // the arms' particles, beside the wall
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.x()[i].x() > 0.0) (s.x()[i].z() > 0.02 ? upper : lower).push_back(i);
+  const auto closest = [&] {
+    double d = std::numeric_limits<double>::infinity();
+    for (const std::size_t i : upper)
+      for (const std::size_t j : lower) d = std::min(d, (s.x()[i] - s.x()[j]).norm());
+    return d;
+  };
+  const auto gap = [&] {
+    double bottom = 1e9, top = -1e9;
+    for (const std::size_t i : upper) bottom = std::min(bottom, s.x()[i].z());
+    for (const std::size_t j : lower) top = std::max(top, s.x()[j].z());
+    return bottom - top;
+  };
+  const double spacing = 0.005, start = energy(s);
+  double nearest = closest(), most = start;
+  testing::run_in_memory(*world, 0.5, [&](const driver::World &, const sph::StepStats &) {
+    nearest = std::min(nearest, closest());
+    most = std::max(most, energy(s));
+  });
+  std::printf(
+      "  the arms' closest particles %.3f spacings apart; after 0.5 s the upper arm's lowest "
+      "particles %.3f spacings above the lower's top layer; energy at most %+.4f mJ over the "
+      "start\n",
+      nearest / spacing, gap() / spacing, 1e3 * (most - start));
+  EXPECT_GT(nearest, 0.5 * spacing);
+  EXPECT_NEAR(gap(), spacing, 0.1 * spacing);
+  EXPECT_LE(most, start + 1e-6);
 }
 
 // A 3 cm rubber cube (E = 1 MPa, 5 mm particles) resting on a rubber block (10 x 5 x 1.5 cm,
