@@ -603,10 +603,8 @@ std::vector<ElasticSolids::Group> ElasticSolids::find_pairs(double dt) {
   // Closer than a spacing and half a spacing more, or as far as two may approach over the step;
   // of one solid only beyond its reference neighbourhoods (a kernel support, two spacings) and
   // a spacing more.
-  double speed = 0.0;
-  for (const Vec3 &v : v_) speed = std::max(speed, v.norm());
-  const auto near =
-      near_solid_pairs(x_, rest_, body_of_, 1.5 * spacing_ + 2.0 * speed * dt, 3.0 * spacing_);
+  const auto near = near_solid_pairs(x_, rest_, body_of_, 1.5 * spacing_ + 2.0 * max_speed() * dt,
+                                     3.0 * spacing_);
   candidate_first_.assign(size() + 1, 0);
   candidates_.clear();
   for (const auto &[i, j] : near) {
